@@ -1,0 +1,1 @@
+braver_library(braver_sensors braver_framework braver_plants)

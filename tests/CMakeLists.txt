@@ -1,0 +1,32 @@
+# One GoogleTest executable per test file: tests/<folder>/<name>_test.cc -> <folder>_<name>_test,
+# linked against that folder's library. New test files are picked up on the next build.
+function(braver_add_tests folder)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  foreach(src ${_srcs})
+    get_filename_component(stem ${src} NAME_WE)
+    set(exe ${folder}_${stem})
+    add_executable(${exe} ${src})
+    target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+    add_test(NAME ${exe} COMMAND ${exe})
+    set_tests_properties(${exe} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+braver_add_tests(framework braver_framework)
+braver_add_tests(primitives braver_primitives braver_framework)
+braver_add_tests(solvers braver_solvers)
+braver_add_tests(plants braver_plants braver_framework)
+braver_add_tests(sensors braver_sensors braver_plants braver_framework)
+braver_add_tests(diagrams braver_diagrams)
+braver_add_tests(apps braver_app_lib)
+
+if(BRAVER_BENCHMARKS)
+  # tests/bench/bench_<name>.cc -> build/tests/bench/bench_<name>, run by `./braver bench <name>`.
+  file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cc)
+  foreach(src ${_benches})
+    get_filename_component(stem ${src} NAME_WE)
+    add_executable(${stem} ${src})
+    target_link_libraries(${stem} PRIVATE braver_diagrams benchmark::benchmark)
+    set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
+  endforeach()
+endif()
