@@ -1,0 +1,57 @@
+#include "systems/framework/register_framework_blocks.h"
+
+#include "systems/framework/log_sink.h"
+
+namespace braver {
+namespace {
+
+template <int N>
+void AddVectorChannel(LogSink& sink, const std::string& name, const std::vector<std::string>& cols,
+                      const std::vector<std::string>& units) {
+  sink.AddChannel<Eigen::Matrix<double, N, 1>>(name, cols, units);
+}
+
+std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
+  auto sink = std::make_unique<LogSink>(name, p.GetDouble("period"), p.GetDouble("max_duration", 60.0));
+  const YAML::Node channels = p.GetNode("channels");
+  if (!channels || !channels.IsSequence() || channels.size() == 0) {
+    p.Fail("channels", "must be a list of {name, size[, columns, units]}");
+  }
+  for (const YAML::Node& c : channels) {
+    if (!c.IsMap() || !c["name"]) p.Fail("channels", "entries need a 'name'");
+    const std::string ch = c["name"].Scalar();
+    const int size = c["size"] ? c["size"].as<int>() : 1;
+    std::vector<std::string> cols, units;
+    if (c["columns"]) {
+      for (const auto& x : c["columns"]) cols.push_back(x.Scalar());
+    } else if (size == 1) {
+      cols.push_back(ch);
+    } else {
+      for (int i = 0; i < size; ++i) cols.push_back(ch + "_" + std::to_string(i));
+    }
+    if (c["units"]) {
+      if (c["units"].IsScalar()) {
+        units.assign(size, c["units"].Scalar());
+      } else {
+        for (const auto& x : c["units"]) units.push_back(x.Scalar());
+      }
+    }
+    switch (size) {
+      case 1: AddVectorChannel<1>(*sink, ch, cols, units); break;
+      case 2: AddVectorChannel<2>(*sink, ch, cols, units); break;
+      case 3: AddVectorChannel<3>(*sink, ch, cols, units); break;
+      case 6: AddVectorChannel<6>(*sink, ch, cols, units); break;
+      case 12: AddVectorChannel<12>(*sink, ch, cols, units); break;
+      default: p.Fail("channels", "channel '" + ch + "' has size " + std::to_string(size) + "; supported sizes: 1, 2, 3, 6, 12");
+    }
+  }
+  return sink;
+}
+
+}  // namespace
+
+void RegisterFrameworkBlocks(BlockRegistry& registry) {
+  registry.Register("LogSink", "records its inputs at its period; writes CSV", MakeLogSink);
+}
+
+}  // namespace braver
