@@ -36,6 +36,10 @@ std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
         for (const auto& x : c["units"]) units.push_back(x.Scalar());
       }
     }
+    if (c["scalar"] && c["scalar"].as<bool>()) {  // a `double` port instead of Vector<1>
+      sink->AddChannel<double>(ch, cols, units);
+      continue;
+    }
     switch (size) {
       case 1: AddVectorChannel<1>(*sink, ch, cols, units); break;
       case 2: AddVectorChannel<2>(*sink, ch, cols, units); break;
