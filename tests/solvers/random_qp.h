@@ -104,6 +104,134 @@ inline void Perturb(std::mt19937& rng, double step, Eigen::VectorXd* x0, QpProbl
   }
 }
 
+/// Skew matrix of r: Skew(r) f = r x f.
+inline Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+
+/// Friction pyramid and normal-force rows for the 3 forces starting at column `col`:
+/// fx -+ mu fz and fy -+ mu fz on the right side of 0, fz_min <= fz <= fz_max. Five rows.
+inline void FrictionRows(int col, double mu, double fz_min, double fz_max, int* row,
+                         QpProblem* p) {
+  for (int axis = 0; axis < 2; ++axis) {
+    for (double sign : {-1.0, 1.0}) {  // sign = -1: fx - mu fz <= 0; +1: fx + mu fz >= 0
+      p->A_in(*row, col + axis) = 1.0;
+      p->A_in(*row, col + 2) = sign * mu;
+      p->lower(*row) = sign < 0 ? -kInf : 0.0;
+      p->upper(*row) = sign < 0 ? 0.0 : kInf;
+      ++*row;
+    }
+  }
+  p->A_in(*row, col + 2) = 1.0;
+  p->lower(*row) = fz_min;
+  p->upper(*row) = fz_max;
+  ++*row;
+}
+
+/// The trunk planner's force distribution QP (6 variables: two feet x 3 world-frame forces, N):
+/// minimize |G f - w_des|^2_S + alpha |f|^2, G = [I I; [p1]x [p2]x] mapping foot forces to the
+/// wrench about the CoM, w_des = (m (a_des + g), tau_des); friction pyramids (mu) and normal
+/// force bounds: 10 rows. Random mass, feet, friction and demand, some beyond friction.
+inline QpProblem ContactQp(std::mt19937& rng) {
+  const double mass = Uniform(rng, 8.0, 15.0), mu = Uniform(rng, 0.4, 1.0);
+  Eigen::Matrix<double, 6, 6> G;
+  for (int foot = 0; foot < 2; ++foot) {
+    const double side = foot == 0 ? 1.0 : -1.0;
+    const Eigen::Vector3d r(Uniform(rng, -0.1, 0.1), side * Uniform(rng, 0.05, 0.15),
+                            -Uniform(rng, 0.4, 0.6));
+    G.block<3, 3>(0, 3 * foot).setIdentity();
+    G.block<3, 3>(3, 3 * foot) = Skew(r);
+  }
+  Eigen::Matrix<double, 6, 1> w_des;
+  w_des << mass * Uniform(rng, -6.0, 6.0), mass * Uniform(rng, -6.0, 6.0),
+      mass * (9.81 + Uniform(rng, -3.0, 3.0)), Uniform(rng, -5.0, 5.0), Uniform(rng, -5.0, 5.0),
+      Uniform(rng, -2.0, 2.0);
+  Eigen::Matrix<double, 6, 1> S;
+  S << 1, 1, 1, 10, 10, 10;
+  QpProblem p;
+  p.Resize(6, 0, 10);
+  p.H = G.transpose() * S.asDiagonal() * G;
+  p.H.diagonal().array() += 1e-3;
+  p.g = -G.transpose() * S.asDiagonal() * w_des;
+  int row = 0;
+  for (int foot = 0; foot < 2; ++foot) FrictionRows(3 * foot, mu, 5.0, 400.0, &row, &p);
+  return p;
+}
+
+/// A torque QP of the whole-body controller's shape (30 variables: joint-space accelerations
+/// qdd (12: 6 floating base + 6 joints), contact forces f (6), slacks d (12)). Equalities (6):
+/// floating-base rows of M qdd + h = J' f. Inequalities (22): joint torques
+/// tau = M_j qdd + h_j - J_j' f within +-tau_max (6), friction pyramids and normal bounds (10),
+/// relaxed contact constraints |J qdd + Jdot v - d_c| <= eps (6). Cost: weighted acceleration
+/// tracking, force regularization, slack penalties and a swing task J_s qdd - d_s = a_s.
+/// Random SPD M, Jacobians and targets, feasible by construction (h and Jdot v are chosen so
+/// that a random admissible point satisfies every row).
+inline QpProblem TorqueQp(std::mt19937& rng) {
+  constexpr int nv = 12, nf = 6, nd = 12, n = nv + nf + nd;
+  const Eigen::MatrixXd B = Gaussian(rng, nv, nv);
+  const Eigen::MatrixXd M = B * B.transpose() / nv + Eigen::MatrixXd::Identity(nv, nv);
+  const Eigen::MatrixXd Jc = Gaussian(rng, nf, nv), Js = Gaussian(rng, 6, nv);
+  const double mu = Uniform(rng, 0.4, 1.0), tau_max = 30.0, eps = 0.05;
+  // An admissible point: forces inside the pyramid, torques within half the limits.
+  const Eigen::VectorXd qdd0 = Gaussian(rng, nv, 1);
+  Eigen::VectorXd f0(nf);
+  for (int foot = 0; foot < 2; ++foot) {
+    const double fz = Uniform(rng, 20.0, 200.0);
+    f0.segment<3>(3 * foot) << Uniform(rng, -0.5, 0.5) * mu * fz,
+        Uniform(rng, -0.5, 0.5) * mu * fz, fz;
+  }
+  Eigen::VectorXd tau0(6);
+  for (int j = 0; j < 6; ++j) tau0(j) = Uniform(rng, -0.5, 0.5) * tau_max;
+  Eigen::VectorXd h(nv);
+  const Eigen::VectorXd jtf = Jc.transpose() * f0;
+  h.head(6) = jtf.head(6) - M.topRows(6) * qdd0;
+  h.tail(6) = tau0 + jtf.tail(6) - M.bottomRows(6) * qdd0;
+  const Eigen::VectorXd jdot_v = -Jc * qdd0;
+
+  QpProblem p;
+  p.Resize(n, 6, 22);
+  p.A_eq.leftCols(nv) = M.topRows(6);
+  p.A_eq.middleCols(nv, nf) = -Jc.transpose().topRows(6);
+  p.b_eq = -h.head(6);
+  int row = 0;
+  p.A_in.block(0, 0, 6, nv) = M.bottomRows(6);
+  p.A_in.block(0, nv, 6, nf) = -Jc.transpose().bottomRows(6);
+  p.lower.head(6).setConstant(-tau_max);
+  p.upper.head(6).setConstant(tau_max);
+  p.lower.head(6) -= h.tail(6);
+  p.upper.head(6) -= h.tail(6);
+  row = 6;
+  for (int foot = 0; foot < 2; ++foot) FrictionRows(nv + 3 * foot, mu, 5.0, 400.0, &row, &p);
+  p.A_in.block(row, 0, 6, nv) = Jc;
+  p.A_in.block(row, nv + nf, 6, 6) = -Eigen::MatrixXd::Identity(6, 6);
+  p.lower.segment(row, 6).setConstant(-eps);
+  p.upper.segment(row, 6).setConstant(eps);
+  p.lower.segment(row, 6) -= jdot_v;
+  p.upper.segment(row, 6) -= jdot_v;
+
+  // Cost: sum of |A_k x - b_k|^2_{w_k}, accumulated as H = sum A' W A, g = -sum A' W b.
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nv + nf + nd + 6, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(A.rows()), w(A.rows());
+  A.topLeftCorner(nv, nv).setIdentity();  // qdd - qdd_des
+  b.head(nv) = Gaussian(rng, nv, 1) * 3.0;
+  w.head(nv).setConstant(1.0);
+  A.block(nv, nv, nf, nf).setIdentity();  // f - f_des (support the weight)
+  b.segment(nv, nf) << 0, 0, 60, 0, 0, 60;
+  w.segment(nv, nf).setConstant(1e-3);
+  A.block(nv + nf, nv + nf, nd, nd).setIdentity();  // slacks
+  w.segment(nv + nf, nd).setConstant(100.0);
+  A.block(nv + nf + nd, 0, 6, nv) = Js;  // swing task J_s qdd - d_s = a_s
+  A.block(nv + nf + nd, nv + nf + 6, 6, 6) = -Eigen::MatrixXd::Identity(6, 6);
+  b.tail(6) = Gaussian(rng, 6, 1) * 5.0;
+  w.tail(6).setConstant(10.0);
+  p.H = A.transpose() * w.asDiagonal() * A;
+  p.H.diagonal().array() += 1e-6;
+  p.g = -A.transpose() * w.asDiagonal() * b;
+  return p;
+}
+
 enum class InfeasibleKind {
   kContradictoryPair,      // lower <= a'x <= upper and bounds on -a'x that exclude it
   kEqualitiesVsBounds,     // a row that is a combination of the equalities, bounded away
