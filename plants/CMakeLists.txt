@@ -1,7 +1,12 @@
 # Only this folder's sources include Simbody headers; they are built with NDEBUG undefined (see
 # the top-level CMakeLists.txt and shared/TOOLCHAIN.md). Public headers here never include Simbody.
-braver_library(braver_plants braver_framework SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model)
+# MuJoCo is linked PUBLIC only so that tests/plants can check the dynamics against it.
+braver_library(braver_plants braver_framework SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model
+               mujoco::mujoco)
 get_target_property(_type braver_plants TYPE)
 if(NOT _type STREQUAL "INTERFACE_LIBRARY")
-  target_compile_options(braver_plants PRIVATE -UNDEBUG)
+  target_compile_options(braver_plants PRIVATE -UNDEBUG -Wno-deprecated-declarations)
+  # Simbody 3.7's headers do not compile as C++20 (ambiguous reversed operator== candidates);
+  # this folder's sources are C++17. Its public headers are plain C++17/20 with Eigen only.
+  set_target_properties(braver_plants PROPERTIES CXX_STANDARD 17)
 endif()

@@ -15,7 +15,7 @@ namespace braver {
 struct Endpoint {
   const System* system = nullptr;
   int port = -1;
-  bool operator==(const Endpoint&) const = default;
+  bool operator==(const Endpoint& o) const { return system == o.system && port == o.port; }
 };
 
 struct Connection {

@@ -13,7 +13,7 @@
 // state and inputs at t_k. Between samples outputs are held (zero-order hold). Outputs must be
 // pure functions of (time, state, inputs): anything random is drawn in Update.
 #include <cmath>
-#include <concepts>
+#include <type_traits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,8 +103,7 @@ class System {
   }
 
   // Discrete state made by `make` in each new Context.
-  template <class T, class F>
-    requires std::invocable<F>
+  template <class T, class F, std::enable_if_t<std::is_invocable_v<F>, int> = 0>
   StateIndex<T> DeclareState(std::string name, F make) {
     return AddState<T>(std::move(name), std::move(make), false);
   }

@@ -5,16 +5,22 @@
 // C++ name.
 #include <Eigen/Core>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
 
 namespace braver {
 
 std::string Demangle(const char* mangled);
 
+template <class T, class = void>
+struct HasTypeName : std::false_type {};
+template <class T>
+struct HasTypeName<T, std::void_t<decltype(T::kTypeName)>> : std::true_type {};
+
 template <class T>
 struct TypeNameOf {
   static std::string Get() {
-    if constexpr (requires { T::kTypeName; }) {
+    if constexpr (HasTypeName<T>::value) {
       return T::kTypeName;
     } else {
       return Demangle(typeid(T).name());
