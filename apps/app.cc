@@ -1,10 +1,85 @@
 #include "apps/app.h"
 
+#include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/command.h"
+#include "apps/graph_command.h"
+#include "apps/run_command.h"
+#include "diagrams/block_library.h"
+#include "systems/framework/input_error.h"
 
 namespace braver {
-int RunApp(int argc, char** argv) {
-  std::cerr << "braver: not yet\n";
-  return 1;
+namespace {
+
+int DemoCommand(const std::vector<std::string>& args) {
+  std::cout << "braver demo: the filter demo (the closed-loop walking demo replaces it once the controller exists)\n";
+  return RunFilterDemo(args, "out/demo");
 }
+
+int BlocksCommand(const std::vector<std::string>&) {
+  for (const auto& [type, entry] : MakeBlockLibrary().entries()) std::cout << type << "\n    " << entry.first << "\n";
+  return 0;
+}
+
+int ScriptOnly(const std::vector<std::string>&) {
+  std::cerr << "braver: 'test' and 'bench' are run by the ./braver script at the repository root\n";
+  return 2;
+}
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> c = {
+      {"demo", "run the main demo and say where its log and plots went", DemoCommand},
+      {"run", "run a scenario: braver run SCENARIO --out DIR [options] (braver run --help lists them)", RunCommand},
+      {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
+      {"blocks", "list the block types a diagram spec can use", BlocksCommand},
+      {"test", "build and run the whole test suite (ctest)", ScriptOnly},
+      {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
+  };
+  return c;
+}
+
+std::string CommandNames() {
+  std::string s;
+  for (const auto& c : Commands()) s += (s.empty() ? "" : ", ") + std::string(c.name);
+  return s;
+}
+
+void PrintHelp(std::ostream& o) {
+  o << "braver: the disturbance estimator and whole-body controller of the BRAVER biped paper, in simulation\n\n"
+       "usage: ./braver COMMAND [options]   (./braver COMMAND --help for its options)\n\ncommands:\n";
+  for (const auto& c : Commands()) o << "  " << c.name << std::string(10 - std::string(c.name).size(), ' ') << c.summary << "\n";
+  o << "\nexit status: 0 done, 1 internal error, 2 bad arguments or input, 3 the robot fell\n";
+}
+
+}  // namespace
+
+int RunApp(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    PrintHelp(std::cerr);
+    return 2;
+  }
+  if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    PrintHelp(std::cout);
+    return 0;
+  }
+  for (const auto& c : Commands()) {
+    if (args[0] != c.name) continue;
+    try {
+      return c.run(std::vector<std::string>(args.begin() + 1, args.end()));
+    } catch (const InputError& e) {
+      std::cerr << "braver " << c.name << ": " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "braver " << c.name << ": internal error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << "braver: unknown command '" << args[0] << "'; valid commands: " << CommandNames() << "\n";
+  return 2;
+}
+
 }  // namespace braver
