@@ -15,15 +15,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Row norms below this are treated as zero rows (the row then only checks its bounds against 0).
 constexpr double kTinyNorm = 1e-300;
 
-// A plane rotation G = [c s; -s c] chosen so that G [a; b] = [hypot(a, b); 0].
+// A plane rotation G = [c s; -s c] chosen so that G [a; b] = [h; 0], h = |(a, b)|.
 struct Givens {
-  double c = 1.0, s = 0.0;
+  double c = 1.0, s = 0.0, h = 0.0;
 };
 
+// sqrt(a^2 + b^2) rather than std::hypot (several times slower): the entries are norms of
+// constraint rows in the metric of H^-1, far from overflow.
 Givens MakeGivens(double a, double b) {
-  const double h = std::hypot(a, b);
+  const double h = std::sqrt(a * a + b * b);
   if (h == 0.0) return {};
-  return {a / h, b / h};
+  return {a / h, b / h, h};
 }
 
 // Columns i and j of m become c m_i + s m_j and -s m_i + c m_j.
@@ -57,7 +59,9 @@ void DenseQpSolver::Reserve(int n, int n_eq, int n_in) {
   L_.setZero(n, n);
   J_.setZero(n, n);
   R_.setZero(n, n);
-  for (Eigen::VectorXd* v : {&x_, &u_, &d_, &z_, &r_, &normal_, &work_}) v->setZero(n);
+  for (Eigen::VectorXd* v : {&x_, &u_, &d_, &z_, &r_, &normal_, &work_, &reflector_, &image_}) {
+    v->setZero(n);
+  }
   ax_.setZero(n_in);
   row_norm_.setZero(n_in);
   dual_eq_.setZero(n_eq);
@@ -114,12 +118,8 @@ bool DenseQpSolver::Factorize(const QpProblem& p) {
     L_(j, j) = std::sqrt(pivot);
     L_.col(j).tail(below - 1) /= L_(j, j);
   }
-  // Column k of L^-T solves L' y = e_k and is zero below row k.
-  J_.setIdentity();
-  for (int k = 0; k < n_; ++k) {
-    L_.topLeftCorner(k + 1, k + 1).triangularView<Eigen::Lower>().transpose().solveInPlace(
-        J_.col(k).head(k + 1));
-  }
+  J_.setIdentity();  // J = L^-T solves L' J = I
+  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);
   return true;
 }
 
@@ -137,18 +137,18 @@ void DenseQpSolver::StartUnconstrained(const QpProblem& p) {
   std::fill(row_active_.begin(), row_active_.end(), 0);
 }
 
-// For the constraint in normal_: d = J' n, primal direction z = J2 d2, dual direction
-// r = R^-1 d1 (J1, J2: first q and last n - q columns of J).
+// For the constraint in normal_: d = J' n and the dual direction r = R^-1 d1 (J1, J2: first q
+// and last n - q columns of J).
 void DenseQpSolver::ComputeStep() {
-  const int m = n_ - q_;
   d_.noalias() = J_.transpose() * normal_;
-  if (m > 0) {
-    z_.noalias() = J_.rightCols(m) * d_.tail(m);
-  } else {
-    z_.setZero();
-  }
   r_.head(q_) = d_.head(q_);
   R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+}
+
+// The primal direction z = J2 d2 (only needed when StepIsPrimal()).
+void DenseQpSolver::ComputePrimalDirection() {
+  const int m = n_ - q_;
+  z_.noalias() = J_.rightCols(m) * d_.tail(m);
 }
 
 // True if the constraint of the last ComputeStep() is independent of the active set.
@@ -176,17 +176,27 @@ int DenseQpSolver::BlockingConstraint(double* t1) const {
   return blocking;
 }
 
-// Appends the constraint whose d = J' n is in d_: rotates J so that only the first q + 1
-// entries of J' n are nonzero, and stores them as the new column of R.
+// Appends the constraint whose d = J' n is in d_: a Householder reflection P of the last
+// n - q columns of J (J2 <- J2 P, P d2 = alpha e_1) leaves only the first q + 1 entries of
+// J' n nonzero, and they become the new column of R. One rank-1 update instead of n - q - 1
+// plane rotations.
 void DenseQpSolver::AddToActiveSet(int id, double multiplier) {
-  for (int j = n_ - 1; j > q_; --j) {
-    if (d_(j) == 0.0) continue;
-    const Givens G = MakeGivens(d_(j - 1), d_(j));
-    d_(j - 1) = std::hypot(d_(j - 1), d_(j));
-    d_(j) = 0.0;
-    RotateColumns(J_, j - 1, j, G);
+  const int m = n_ - q_;
+  double diagonal = d_(q_);
+  const double tail = m > 1 ? d_.tail(m - 1).squaredNorm() : 0.0;
+  if (tail > 0.0) {
+    const double norm = std::sqrt(d_(q_) * d_(q_) + tail);
+    const double alpha = d_(q_) >= 0.0 ? -norm : norm;  // sign opposite to d2(0): no cancellation
+    auto v = reflector_.head(m);
+    v = d_.tail(m);
+    v(0) -= alpha;
+    image_.noalias() = J_.rightCols(m) * v;
+    v *= 2.0 / v.squaredNorm();
+    J_.rightCols(m).noalias() -= image_ * v.transpose();
+    diagonal = alpha;
   }
-  R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
+  R_.col(q_).head(q_) = d_.head(q_);
+  R_(q_, q_) = diagonal;
   active_[q_] = id;
   u_(q_) = multiplier;
   ++q_;
@@ -209,7 +219,7 @@ void DenseQpSolver::DropFromActiveSet(int position) {
   --q_;
   for (int j = position; j < q_; ++j) {
     const Givens G = MakeGivens(R_(j, j), R_(j + 1, j));
-    R_(j, j) = std::hypot(R_(j, j), R_(j + 1, j));
+    R_(j, j) = G.h;
     R_(j + 1, j) = 0.0;
     for (int col = j + 1; col < q_; ++col) {
       const double a = R_(j, col), b = R_(j + 1, col);
@@ -234,6 +244,7 @@ bool DenseQpSolver::AddEqualities(const QpProblem& p) {
     }
     const int m = n_ - q_;
     const double t = -residual / d_.tail(m).squaredNorm();
+    ComputePrimalDirection();
     x_ += t * z_;
     u_.head(q_) -= t * r_.head(q_);
     AddToActiveSet(i, t);
@@ -339,6 +350,7 @@ QpStatus DenseQpSolver::RunDualActiveSet(const QpProblem& p) {
       if (primal) {
         const double slack = normal_.dot(x_) - rhs_;
         t2 = std::max(0.0, -slack) / d_.tail(n_ - q_).squaredNorm();
+        ComputePrimalDirection();
         x_ += std::min(t1, t2) * z_;
       }
       const double t = std::min(t1, t2);

@@ -22,8 +22,8 @@ namespace braver {
 /// violated inequality (distance of x to the row's hyperplane), dropping constraints whose
 /// multipliers would turn negative, so that every iterate is dual feasible and the minimizer of
 /// the objective on its active set. It keeps J = L^-T Q and R with J' N = [R; 0] (H = L L',
-/// N the active normals) and updates them with Givens rotations: adding or dropping a constraint
-/// costs O(n^2). A two-sided row is handled natively as two half-spaces (a'x >= lower and
+/// N the active normals) and updates them in O(n^2) per change: a Householder reflection of the
+/// inactive columns of J to add a constraint, plane rotations to drop one. A two-sided row is handled natively as two half-spaces (a'x >= lower and
 /// -a'x >= -upper) of which at most one is active; infinite sides are never considered.
 ///
 /// Terminates with:
@@ -102,6 +102,7 @@ class DenseQpSolver final : public QpSolver {
   QpStatus RunDualActiveSet(const QpProblem& p);
   int MostViolated(const QpProblem& p);
   void ComputeStep();
+  void ComputePrimalDirection();
   bool StepIsPrimal() const;
   int BlockingConstraint(double* t1) const;
   void AddToActiveSet(int id, double multiplier);
@@ -120,6 +121,7 @@ class DenseQpSolver final : public QpSolver {
   Eigen::MatrixXd J_;  // L^-T Q; first q_ columns span the active normals
   Eigen::MatrixXd R_;  // leading q_ x q_ block upper triangular, J1' N = R
   Eigen::VectorXd x_, u_, d_, z_, r_, normal_, work_, ax_, row_norm_;
+  Eigen::VectorXd reflector_, image_;  // Householder vector and J2 times it
   double rhs_ = 0.0;
   std::vector<int> active_;       // ids of the active constraints, size n_ (first q_ used)
   std::vector<char> row_active_;  // per inequality row: is one of its sides active

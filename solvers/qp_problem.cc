@@ -43,6 +43,7 @@ bool CheckDimensions(const QpProblem& p, std::string* error) {
 
 // Checks that every entry of `m` is finite; names the first bad entry.
 bool CheckFinite(const Eigen::MatrixXd& m, const char* name, std::string* error) {
+  if (m.allFinite()) return true;
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!std::isfinite(m(i, j))) {
@@ -56,6 +57,7 @@ bool CheckFinite(const Eigen::MatrixXd& m, const char* name, std::string* error)
 }
 
 bool CheckFinite(const Eigen::VectorXd& v, const char* name, std::string* error) {
+  if (v.allFinite()) return true;
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (!std::isfinite(v(i))) {
       std::ostringstream os;
