@@ -22,9 +22,10 @@ namespace braver {
 /// violated inequality (distance of x to the row's hyperplane), dropping constraints whose
 /// multipliers would turn negative, so that every iterate is dual feasible and the minimizer of
 /// the objective on its active set. It keeps J = L^-T Q and R with J' N = [R; 0] (H = L L',
-/// N the active normals) and updates them in O(n^2) per change: a Householder reflection of the
-/// inactive columns of J to add a constraint, plane rotations to drop one. A two-sided row is handled natively as two half-spaces (a'x >= lower and
-/// -a'x >= -upper) of which at most one is active; infinite sides are never considered.
+/// N the active normals) and updates them in O(n^2) per change: a Householder reflection of
+/// the inactive columns of J to add a constraint, plane rotations to drop one. A two-sided row
+/// is handled natively as two half-spaces (a'x >= lower and -a'x >= -upper) of which at most
+/// one is active; infinite sides are never considered.
 ///
 /// Terminates with:
 ///  - kSolved when no row is violated by more than feasibility_tolerance * (|a| + |bound|);
@@ -46,8 +47,11 @@ namespace braver {
 /// iterations (it needs no constraint scan): see warm_start_constraints().
 ///
 /// Memory: Reserve(n, n_eq, n_in) (or the first Solve() of a size) allocates everything;
-/// later Solve() calls of the same size allocate nothing (a test counts operator new).
+/// later Solve() calls of the same size allocate nothing (a test counts operator new and
+/// malloc, which Eigen uses).
 /// Cost: O(n^3) per Solve() for the factorization of H, then O(n^2 + n_in n) per iteration.
+/// Measured (tests/bench/bench_qp): about 1 us for the 6-variable contact QP and 15-20 us for
+/// the 30-variable torque QP, against milliseconds for Ipopt.
 /// Units and scaling are the caller's; tolerances are relative to row norms and bounds.
 class DenseQpSolver final : public QpSolver {
  public:
