@@ -1,0 +1,1 @@
+braver_library(braver_controllers braver_framework braver_plants braver_solvers)

@@ -1,0 +1,88 @@
+#pragma once
+// Port value types of the walking controller (plain structs, fixed sizes: two legs of three
+// joints, nv = 12). World frame z up; SI units. Leg/foot index 0 = left, 1 = right.
+#include <Eigen/Core>
+
+#include "systems/framework/log_traits.h"
+
+namespace braver {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Vector12d = Eigen::Matrix<double, 12, 1>;
+using Vector13d = Eigen::Matrix<double, 13, 1>;
+using Matrix12d = Eigen::Matrix<double, 12, 12>;
+using Matrix3x12d = Eigen::Matrix<double, 3, 12>;
+
+constexpr int kNumLegs = 2;
+constexpr int kNv = 12;          // generalized velocities: 6 base + 6 joints
+constexpr int kNumJoints = 6;
+
+// The robot state the controller reads (true or estimated): q = [torso position, quaternion
+// w x y z, 6 joints], v = [torso angular velocity (world), torso origin velocity (world), 6
+// joint rates].
+struct RobotState {
+  static constexpr const char* kTypeName = "RobotState";
+  Vector13d q = (Vector13d() << 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0).finished();
+  Vector12d v = Vector12d::Zero();
+};
+
+// Gait scheduler output, per leg.
+struct GaitState {
+  static constexpr const char* kTypeName = "GaitState";
+  double phase[kNumLegs] = {0, 0};        // position in the leg's gait cycle, [0, 1)
+  bool stance[kNumLegs] = {true, true};   // planned contact
+  double stance_progress[kNumLegs] = {0, 0};  // [0, 1] through the stance phase (1 in swing)
+  double swing_progress[kNumLegs] = {0, 0};   // [0, 1] through the swing phase (0 in stance)
+  double swing_duration = 0.18;           // s
+  double stance_duration = 0.22;          // s
+  bool walking = false;                   // false during the initial standing period
+};
+
+// Foot placement output: where each swing foot lifted off and where it will touch down.
+struct FootTargets {
+  static constexpr const char* kTypeName = "FootTargets";
+  Eigen::Vector3d liftoff[kNumLegs] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};    // m, world
+  Eigen::Vector3d touchdown[kNumLegs] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // m, world
+};
+
+// Swing-foot references (foot sphere centre), per leg; meaningful for swing legs only.
+struct SwingReference {
+  static constexpr const char* kTypeName = "SwingReference";
+  Eigen::Vector3d p[kNumLegs] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // m, world
+  Eigen::Vector3d v[kNumLegs] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // m/s
+  Eigen::Vector3d a[kNumLegs] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // m/s^2
+};
+
+// Trunk references: desired CoM position and velocity, body orientation and angular velocity.
+struct BodyReference {
+  static constexpr const char* kTypeName = "BodyReference";
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // c^d, m, world
+  Eigen::Vector3d com_vel = Eigen::Vector3d::Zero();  // c_dot^d, m/s, world
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // R^d, torso to world
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();    // rad/s, world
+};
+
+// Trunk planner output: F* of eq. 22 (stance feet, world, force of the ground on the foot) and
+// the CoM wrench W*_com,d = J_st,com' F* of eq. 23 ([force; torque about the CoM]).
+struct ContactPlan {
+  static constexpr const char* kTypeName = "ContactPlan";
+  Vector6d forces = Vector6d::Zero();  // [F_left; F_right], N
+  Vector6d wrench = Vector6d::Zero();  // N, N m
+  Vector6d wrench_desired = Vector6d::Zero();  // W^d_com of eq. 21 before distribution
+  int qp_failures = 0;                 // failed solves so far (the last good plan is kept)
+};
+
+// Torque QP output (eq. 29) and the references of eq. 31.
+struct JointCommand {
+  static constexpr const char* kTypeName = "JointCommand";
+  Vector6d tau = Vector6d::Zero();   // N m, joints in q order
+  int qp_failures = 0;
+};
+
+struct JointReference {
+  static constexpr const char* kTypeName = "JointReference";
+  Vector6d q = Vector6d::Zero();    // q^d, rad
+  Vector6d qd = Vector6d::Zero();   // q_dot^d, rad/s
+};
+
+}  // namespace braver

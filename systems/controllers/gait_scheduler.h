@@ -1,0 +1,40 @@
+#pragma once
+// GaitScheduler: the periodic walking gait of the paper (Sec. IV: stepping frequency 2.5 Hz,
+// duty cycle 0.55). Each leg runs the gait cycle T (0.4 s); leg i's phase is
+//   phi_i(t) = frac((t - t_start) / T + offset_i),   offsets 0 (left) and 0.5 (right),
+// stance while phi_i < duty, swing after. Stance lasts duty T = 0.22 s, swing (1 - duty) T =
+// 0.18 s; with the legs half a cycle apart there are two double-support phases of
+// (duty - 0.5) T = 0.02 s per cycle. Before t_start both legs stand (walking = false); the
+// right leg is the first to swing.
+//
+// Ports: output gait GaitState (reads only time).
+// Parameters: cycle_s T (s), duty (0.5, 1), start_s (s).
+#include <string>
+
+#include "systems/controllers/controller_types.h"
+#include "systems/framework/context.h"
+#include "systems/framework/system.h"
+
+namespace braver {
+
+struct GaitConfig {
+  double cycle_s = 0.4;   // T, s
+  double duty = 0.55;     // stance fraction of the cycle
+  double start_s = 0.3;   // s of standing on both feet before the first step
+};
+
+class GaitScheduler final : public System {
+ public:
+  GaitScheduler(std::string name, const GaitConfig& config, double period_s);
+  std::string kind() const override { return "GaitScheduler"; }
+  OutputPort<GaitState> gait() const { return gait_; }
+  // The gait at time t (what the output port gives).
+  GaitState At(double t) const;
+
+ private:
+  void CalcGait(const Context& ctx, GaitState* out) const { *out = At(ctx.time()); }
+  GaitConfig config_;
+  OutputPort<GaitState> gait_;
+};
+
+}  // namespace braver

@@ -1,0 +1,43 @@
+#pragma once
+// RobotModelBlock: evaluates the controller's robot model (plants/robot_model.h: M, h, foot
+// Jacobians and J-dot v, CoM, centroidal inertia) once per tick from the robot state, and
+// passes a read-only view of it to every controller block (no copies of the matrices). Each
+// Context gets its own RobotModel made from the prototype's URDF model.
+//
+// Ports: input  state  RobotState (q, v; see controller_types.h)
+//        output model  ModelView  (feedthrough from state)
+#include <string>
+
+#include "plants/robot_model.h"
+#include "systems/controllers/controller_types.h"
+#include "systems/framework/context.h"
+#include "systems/framework/system.h"
+
+namespace braver {
+
+struct ModelView {
+  static constexpr const char* kTypeName = "ModelView";
+  const RobotModel* model = nullptr;  // updated at this tick's state
+};
+
+class RobotModelBlock final : public System {
+ public:
+  RobotModelBlock(std::string name, const RobotModel& prototype, double period_s);
+  std::string kind() const override { return "RobotModel"; }
+  InputPort<RobotState> state() const { return state_; }
+  OutputPort<ModelView> model() const { return model_; }
+
+ private:
+  struct Scratch {
+    RobotModel model;
+    Eigen::VectorXd q, v;
+  };
+  void CalcModel(const Context& ctx, ModelView* out) const;
+
+  const RobotModel& prototype_;
+  InputPort<RobotState> state_;
+  OutputPort<ModelView> model_;
+  StateIndex<Scratch> scratch_;
+};
+
+}  // namespace braver

@@ -1,0 +1,160 @@
+#include "systems/controllers/trunk_planner.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace braver {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return S;
+}
+}  // namespace
+
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb) {
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(Ra * Rb.transpose()));
+  return aa.angle() * aa.axis();
+}
+
+double RampedFzMax(double progress, double ramp, double fz_min, double fz_max) {
+  if (ramp <= 0.0) return fz_max;
+  const double up = std::clamp(progress / ramp, 0.0, 1.0), down = std::clamp((1.0 - progress) / ramp, 0.0, 1.0);
+  return fz_min + (fz_max - fz_min) * std::min(up, down);
+}
+
+TrunkPlanner::TrunkPlanner(std::string name, const TrunkPlannerConfig& c, double period_s)
+    : System(std::move(name)), config_(c), period_(period_s) {
+  if (!(c.mu > 0.0) || !(c.fz_max > c.fz_min) || !(c.fz_min >= 0.0) || !(c.q2 > 0.0) || !(c.com_height > 0.0)) {
+    throw InputError("trunk planner: need mu > 0, 0 <= fz_min < fz_max, q2 > 0, com_height > 0");
+  }
+  DeclarePeriod(period_s);
+  model_ = DeclareInput<ModelView>("model");
+  gait_ = DeclareInput<GaitState>("gait");
+  command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
+  w_ext_ = DeclareInput<Vector6d>("external_wrench", "N", Vector6d::Zero());
+  body_ = DeclareOutput<BodyReference>("body", "", &TrunkPlanner::CalcBody, {model_.index, command_.index});
+  plan_ = DeclareOutput<ContactPlan>("plan", "N", &TrunkPlanner::CalcPlan, AllInputs(*this));
+  memory_ = DeclareState<Memory>("memory", Memory{});
+  work_ = DeclareScratch<Work>("qp", [] {
+    Work w;
+    for (int mask = 1; mask <= 3; ++mask) {
+      const int n = mask == 3 ? 6 : 3;
+      w.problem[mask].Resize(n, 0, 5 * (n / 3));
+      w.solver[mask].Reserve(n, 0, 5 * (n / 3));
+      w.x[mask] = Eigen::VectorXd::Zero(n);
+    }
+    return w;
+  });
+}
+
+void TrunkPlanner::Initialize(Context& ctx) const { ctx.mutable_state(memory_) = Memory{}; }
+
+void TrunkPlanner::CalcBody(const Context& ctx, BodyReference* out) const {
+  const RobotModel& m = *ctx.input(model_).model;
+  const Memory& mem = ctx.state(memory_);
+  const Eigen::Vector3d& cmd = ctx.input(command_);
+  const Eigen::Matrix3d& R = m.torso_rotation();
+  const double yaw = mem.yaw_set ? mem.yaw_d : std::atan2(R(1, 0), R(0, 0));
+  out->com << m.com_position().x(), m.com_position().y(), config_.com_height;
+  out->com_vel << cmd.x(), cmd.y(), 0.0;
+  out->rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  out->omega << 0.0, 0.0, cmd.z();
+}
+
+void TrunkPlanner::CalcPlan(const Context& ctx, ContactPlan* out) const {
+  const RobotModel& m = *ctx.input(model_).model;
+  const GaitState& g = ctx.input(gait_);
+  const Memory& mem = ctx.state(memory_);
+  BodyReference ref;
+  CalcBody(ctx, &ref);
+  const double mass = m.total_mass();
+  const Eigen::Vector3d c = m.com_position(), cd = m.com_velocity();
+  // Base angular velocity (world) is the first block of v.
+  const Eigen::Vector3d w = m.v().head<3>();
+  Vector6d Wd;
+  Wd.head<3>() = mass * (config_.kp_com.cwiseProduct(ref.com - c) + config_.kd_com.cwiseProduct(ref.com_vel - cd)) +
+                 Eigen::Vector3d(0.0, 0.0, mass * 9.81);
+  const Eigen::Vector3d e_R = RotationError(ref.rotation, m.torso_rotation());
+  Wd.tail<3>() = m.centroidal_inertia() *
+                 (config_.kp_rot.cwiseProduct(e_R) + config_.kd_rot.cwiseProduct(ref.omega - w));
+  Wd -= ctx.input(w_ext_);
+
+  const int mask = (g.stance[0] ? 1 : 0) | (g.stance[1] ? 2 : 0);
+  *out = mem.last;
+  out->wrench_desired = Wd;
+  if (mask == 0) {  // never planned by the gait (duty > 0.5), kept for safety
+    out->forces.setZero();
+    out->wrench.setZero();
+    return;
+  }
+  Work& wk = ctx.scratch(work_);
+  QpProblem& qp = wk.problem[mask];
+  const int n = mask == 3 ? 6 : 3;
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  int k = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!(mask & (1 << i))) continue;
+    A.block<3, 3>(0, 3 * k).setIdentity();
+    A.block<3, 3>(3, 3 * k) = Skew(m.foot_position(i) - c);
+    ++k;
+  }
+  // Fixed-size products (the stance columns come first in A), then copies of the used corner:
+  // no heap allocation.
+  const Eigen::Matrix<double, 6, 6> At_Q1 = A.transpose() * config_.q1.asDiagonal();
+  const Eigen::Matrix<double, 6, 6> H6 = At_Q1 * A + config_.q2 * Eigen::Matrix<double, 6, 6>::Identity();
+  const Vector6d g6 = -(At_Q1 * Wd);
+  qp.H = H6.topLeftCorner(n, n);
+  qp.g = g6.head(n);
+  qp.A_in.setZero();
+  k = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!(mask & (1 << i))) continue;
+    const int r = 5 * k, col = 3 * k;
+    for (int axis = 0; axis < 2; ++axis) {  // -mu Fz <= F_axis <= mu Fz as two rows
+      qp.A_in(r + 2 * axis, col + axis) = 1.0;
+      qp.A_in(r + 2 * axis, col + 2) = -config_.mu;
+      qp.lower(r + 2 * axis) = -kInf;
+      qp.upper(r + 2 * axis) = 0.0;
+      qp.A_in(r + 2 * axis + 1, col + axis) = 1.0;
+      qp.A_in(r + 2 * axis + 1, col + 2) = config_.mu;
+      qp.lower(r + 2 * axis + 1) = 0.0;
+      qp.upper(r + 2 * axis + 1) = kInf;
+    }
+    qp.A_in(r + 4, col + 2) = 1.0;
+    qp.lower(r + 4) = config_.fz_min;
+    qp.upper(r + 4) = RampedFzMax(g.walking ? g.stance_progress[i] : 0.5, config_.ramp, config_.fz_min, config_.fz_max);
+    ++k;
+  }
+  Eigen::VectorXd& x = wk.x[mask];
+  if (wk.solver[mask].Solve(qp, &x) != QpStatus::kSolved) {
+    out->qp_failures = mem.last.qp_failures + 1;
+    return;  // the last good plan
+  }
+  out->forces.setZero();
+  k = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!(mask & (1 << i))) continue;
+    out->forces.segment<3>(3 * i) = x.segment<3>(3 * k);
+    ++k;
+  }
+  out->wrench.setZero();
+  for (int j = 0; j < n; ++j) out->wrench += A.col(j) * x[j];
+}
+
+void TrunkPlanner::Update(Context& ctx) const {
+  Memory& mem = ctx.mutable_state(memory_);
+  if (!mem.yaw_set) {
+    const Eigen::Matrix3d& R = ctx.input(model_).model->torso_rotation();
+    mem.yaw_d = std::atan2(R(1, 0), R(0, 0));
+    mem.yaw_set = true;
+  }
+  mem.yaw_d += ctx.input(command_).z() * period_;
+  mem.last = ctx.output(plan_);
+}
+
+}  // namespace braver

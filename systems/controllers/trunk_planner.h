@@ -1,0 +1,92 @@
+#pragma once
+// TrunkPlanner: the paper's trunk planner (Sec. III-A, eqs. 19-23) with disturbance
+// compensation, and the trunk references of Fig. 2.
+//
+// References (BodyReference): c^d = (c_x, c_y, z0) (the horizontal CoM is steered by the foot
+// placement, not by the stance forces of a point-foot biped), c_dot^d = (v_d,x, v_d,y, 0),
+// R^d = Rz(yaw^d) level, omega^d = 0; yaw^d integrates the commanded yaw rate from the initial
+// heading.
+// Desired CoM wrench, eq. 21 (world, torque about the CoM):
+//   W^d = [ m (Kp_c dc + Kd_c dc_dot) + m g ;  I_c (Kp_R e_R + Kd_R (omega^d - omega)) ] - W_ext
+//   dc = c^d - c, e_R = vee(log(R^d R')) (world), I_c the centroidal inertia, W_ext = [f_ext;
+//   tau_ext] the estimated disturbance (input port, zero when compensation is off).
+// Force distribution QP, eq. 22, over the stance feet's forces F (3 per stance foot, world):
+//   min_F 1/2 ||A F - W^d||^2_Q1 + 1/2 ||F||^2_Q2,   A = [I ... I ; [p_i - c]x ...]  (eq. 19)
+//   s.t.  -mu Fz <= Fx <= mu Fz,  -mu Fz <= Fy <= mu Fz,  Fz_min <= Fz <= Fz_max(t)
+// with Fz_max ramped up over the first `ramp` of a stance and down over its last (no force
+// jumps at touch-down and lift-off); swing feet carry no force. Output F* and
+// W*_com,d = A F* (eq. 23). A failed solve keeps the last good plan and is counted.
+//
+// Ports: inputs model ModelView, gait GaitState, command Vector<3> (vx, vy m/s world; yaw rate
+// rad/s), external_wrench Vector<6> (W_ext, N and N m, default 0); outputs plan ContactPlan,
+// body BodyReference.
+#include <memory>
+#include <string>
+
+#include "solvers/dense_qp_solver.h"
+#include "systems/controllers/controller_types.h"
+#include "systems/controllers/robot_model_block.h"
+#include "systems/framework/context.h"
+#include "systems/framework/system.h"
+
+namespace braver {
+
+struct TrunkPlannerConfig {
+  double com_height = 0.40;                               // z0, m
+  Eigen::Vector3d kp_com{0.0, 0.0, 300.0};                // 1/s^2
+  Eigen::Vector3d kd_com{4.0, 4.0, 30.0};                 // 1/s
+  Eigen::Vector3d kp_rot{250.0, 250.0, 60.0};             // 1/s^2 (roll, pitch, yaw)
+  Eigen::Vector3d kd_rot{25.0, 25.0, 12.0};               // 1/s
+  Vector6d q1 = (Vector6d() << 1.0, 1.0, 20.0, 20.0, 20.0, 2.0).finished();  // wrench weights
+  double q2 = 1e-4;                                        // force regularization weight
+  double mu = 0.6;                                         // friction used by the plan (< ground 0.8)
+  double fz_min = 2.0;                                     // N
+  double fz_max = 250.0;                                   // N
+  double ramp = 0.1;                                       // fraction of stance for the Fz_max ramps
+};
+
+class TrunkPlanner final : public System {
+ public:
+  TrunkPlanner(std::string name, const TrunkPlannerConfig& config, double period_s);
+  std::string kind() const override { return "TrunkPlanner"; }
+  InputPort<ModelView> model() const { return model_; }
+  InputPort<GaitState> gait() const { return gait_; }
+  InputPort<Eigen::Vector3d> command() const { return command_; }
+  InputPort<Vector6d> external_wrench() const { return w_ext_; }
+  OutputPort<ContactPlan> plan() const { return plan_; }
+  OutputPort<BodyReference> body() const { return body_; }
+  void Initialize(Context& ctx) const override;
+  void Update(Context& ctx) const override;
+
+ private:
+  struct Memory {
+    double yaw_d = 0.0;
+    bool yaw_set = false;
+    ContactPlan last;
+  };
+  struct Work {
+    QpProblem problem[4];  // by stance mask: 1 left, 2 right, 3 both
+    DenseQpSolver solver[4];
+    Eigen::VectorXd x[4];
+  };
+  void CalcBody(const Context& ctx, BodyReference* out) const;
+  void CalcPlan(const Context& ctx, ContactPlan* out) const;
+
+  TrunkPlannerConfig config_;
+  double period_;
+  InputPort<ModelView> model_;
+  InputPort<GaitState> gait_;
+  InputPort<Eigen::Vector3d> command_;
+  InputPort<Vector6d> w_ext_;
+  OutputPort<ContactPlan> plan_;
+  OutputPort<BodyReference> body_;
+  StateIndex<Memory> memory_;
+  StateIndex<Work> work_;
+};
+
+// vee(log(Ra Rb')): the rotation vector (world) that takes Rb to Ra.
+Eigen::Vector3d RotationError(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb);
+// Fz_max(t) of a foot at `progress` through its stance (ramps of `ramp` at both ends).
+double RampedFzMax(double progress, double ramp, double fz_min, double fz_max);
+
+}  // namespace braver
