@@ -1,0 +1,176 @@
+#include "plants/robot_model.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <new>
+#include <random>
+
+#include "tests/plants/mujoco_reference.h"
+
+// Counts every global operator new in this test binary (for the allocation test).
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace braver {
+namespace {
+
+using testing::MujocoReference;
+
+std::string ModelPath(const std::string& file) {
+  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/" + file;
+}
+
+// A random state: torso anywhere within 1 m, any orientation, joints within their limits,
+// velocities of a few rad/s and m/s.
+void RandomState(const RobotModel& model, std::mt19937* gen, Eigen::VectorXd* q,
+                 Eigen::VectorXd* v) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> n(0.0, 2.0);
+  *q = Eigen::VectorXd::Zero(model.nq());
+  *v = Eigen::VectorXd::Zero(model.nv());
+  for (int i = 0; i < 3; ++i) (*q)[i] = u(*gen);
+  Eigen::Vector4d quat(n(*gen), n(*gen), n(*gen), n(*gen));
+  q->segment<4>(3) = quat.normalized();
+  for (int i = 0; i < model.num_joints(); ++i) {
+    const double lo = std::max(model.lower_limits()[i], -3.0);
+    const double hi = std::min(model.upper_limits()[i], 3.0);
+    (*q)[7 + i] = lo + (hi - lo) * 0.5 * (1.0 + u(*gen));
+  }
+  for (int i = 0; i < model.nv(); ++i) (*v)[i] = n(*gen);
+}
+
+double RelativeError(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& reference) {
+  const double scale = std::max(reference.cwiseAbs().maxCoeff(), 1e-12);
+  return (ours - reference).cwiseAbs().maxCoeff() / scale;
+}
+
+class RobotModelVsMujoco : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RobotModelVsMujoco, AgreesAtRandomStates) {
+  const std::string path = ModelPath(GetParam());
+  const UrdfModel urdf = UrdfModel::FromFile(path);
+  RobotModel model(urdf);
+  MujocoReference mj(path, urdf, model.foot_names());
+  std::printf("[ %s ] MuJoCo's own link inertias differ from the URDF's by %.2e (relative)\n",
+              GetParam().c_str(), mj.inertia_discrepancy());
+  EXPECT_NEAR(mj.TotalMass(), model.total_mass(), 1e-12);
+  std::map<std::string, double> worst;
+  std::mt19937 gen(20240517);
+  const int kStates = 25;
+  for (int s = 0; s < kStates; ++s) {
+    Eigen::VectorXd q, v;
+    RandomState(model, &gen, &q, &v);
+    model.Update(q, v);
+    mj.Set(q, v);
+    const Eigen::MatrixXd& t = mj.T();
+    auto note = [&](const std::string& what, double e) { worst[what] = std::max(worst[what], e); };
+    note("M", RelativeError(t.transpose() * model.mass_matrix() * t, mj.MassMatrix()));
+    note("h", RelativeError(t.transpose() * model.bias_forces(), mj.Bias()));
+    for (int f = 0; f < model.num_feet(); ++f) {
+      note("foot position", RelativeError(model.foot_position(f), mj.FootPosition(f)));
+      note("foot J", RelativeError(model.foot_jacobian(f) * t, mj.FootJacobian(f)));
+      note("foot Jdot v", RelativeError(model.foot_jacobian_dot_v(f), mj.FootJacobianDotV(f)));
+    }
+    note("CoM", RelativeError(model.com_position(), mj.Com()));
+    note("CoM J", RelativeError(model.com_jacobian() * t, mj.ComJacobian()));
+    note("centroidal inertia", RelativeError(model.centroidal_inertia(), mj.CentroidalInertia()));
+    note("angular momentum", RelativeError(model.centroidal_momentum().head<3>(),
+                                           mj.AngularMomentumAboutCom()));
+    note("linear momentum",
+         RelativeError(model.centroidal_momentum().tail<3>(), mj.LinearMomentum()));
+    note("CoM velocity", RelativeError(model.com_velocity(), model.com_jacobian() * v));
+  }
+  for (const auto& [what, e] : worst) {
+    std::printf("[ %s ] max relative error vs MuJoCo over %d states, %-20s %.2e\n",
+                GetParam().c_str(), kStates, what.c_str(), e);
+    RecordProperty(what, std::to_string(e));
+    EXPECT_LT(e, 1e-9) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, RobotModelVsMujoco,
+                         ::testing::Values("braver.urdf", "test_biped.urdf"));
+
+TEST(RobotModelTest, UpdateDoesNotAllocate) {
+  RobotModel model(UrdfModel::BraverUrdfPath());
+  std::mt19937 gen(7);
+  std::vector<Eigen::VectorXd> qs(50), vs(50);
+  for (int i = 0; i < 50; ++i) RandomState(model, &gen, &qs[i], &vs[i]);
+  model.Update(qs[0], vs[0]);
+  const long before = g_allocations.load();
+  double sink = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    model.Update(qs[k % 50], vs[k % 50]);
+    sink += model.mass_matrix()(0, 0) + model.foot_jacobian(1)(2, 8) + model.com_position().z();
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(RobotModelTest, NamesLimitsAndSizes) {
+  RobotModel model(UrdfModel::BraverUrdfPath());
+  EXPECT_EQ(model.nq(), 13);
+  EXPECT_EQ(model.nv(), 12);
+  EXPECT_THAT(model.joint_names(),
+              ::testing::ElementsAre("left_abad_joint", "left_hip_joint", "left_knee_joint",
+                                     "right_abad_joint", "right_hip_joint", "right_knee_joint"));
+  EXPECT_THAT(model.foot_names(), ::testing::ElementsAre("left_foot", "right_foot"));
+  EXPECT_EQ(model.effort_limits(), Eigen::VectorXd::Constant(6, 40.0));
+  EXPECT_EQ(model.velocity_limits(), Eigen::VectorXd::Constant(6, 30.0));
+  EXPECT_NEAR(model.total_mass(), 8.59904, 1e-12);
+  EXPECT_THROW(model.Update(Eigen::VectorXd::Zero(12), Eigen::VectorXd::Zero(12)),
+               std::invalid_argument);
+}
+
+TEST(RobotModelTest, NominalStanceFootUnderTheHip) {
+  // braver.urdf's sign conventions: hip -0.7, knee +1.3 puts the foot centre 0.360 m below
+  // and 0.011 m ahead of the hip-pitch axis.
+  RobotModel model(UrdfModel::BraverUrdfPath());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(13);
+  q[3] = 1.0;
+  q.tail(6) << 0.0, -0.7, 1.3, 0.0, -0.7, 1.3;
+  model.Update(q, Eigen::VectorXd::Zero(12));
+  const Eigen::Vector3d left = model.foot_position(0);
+  const Eigen::Vector3d right = model.foot_position(1);
+  EXPECT_NEAR(left.x(), 0.22 * std::sin(0.7) - 0.232 * std::sin(0.6), 1e-12);
+  EXPECT_NEAR(left.z(), -(0.22 * std::cos(0.7) + 0.232 * std::cos(0.6)), 1e-12);
+  EXPECT_NEAR(left.y(), 0.1475, 1e-12);
+  EXPECT_NEAR(right.y(), -0.1475, 1e-12);
+  EXPECT_NEAR(left.x(), 0.0107, 1e-3);
+  EXPECT_NEAR(-left.z() + 0.022, 0.382, 1e-3);
+}
+
+TEST(RobotModelTest, QuaternionIsNormalized) {
+  RobotModel model(UrdfModel::BraverUrdfPath());
+  std::mt19937 gen(3);
+  Eigen::VectorXd q, v;
+  RandomState(model, &gen, &q, &v);
+  model.Update(q, v);
+  const Eigen::MatrixXd m = model.mass_matrix();
+  q.segment<4>(3) *= 1.7;
+  model.Update(q, v);
+  EXPECT_LT((model.mass_matrix() - m).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+}  // namespace braver
