@@ -1,0 +1,146 @@
+#include "systems/controllers/torque_qp.h"
+
+#include <limits>
+
+#include "solvers/dense_qp_solver.h"
+
+namespace braver {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+int Count(int mask) { return (mask & 1) + ((mask >> 1) & 1); }
+}  // namespace
+
+TorqueQp::TorqueQp(std::string name, const TorqueQpConfig& c, double period_s, SolverFactory make_solver)
+    : System(std::move(name)), config_(c), make_solver_(std::move(make_solver)) {
+  if (!make_solver_) make_solver_ = [] { return std::make_unique<DenseQpSolver>(); };
+  DeclarePeriod(period_s);
+  model_ = DeclareInput<ModelView>("model");
+  gait_ = DeclareInput<GaitState>("gait");
+  plan_ = DeclareInput<ContactPlan>("plan");
+  qdd_ = DeclareInput<Vector12d>("qdd");
+  command_ = DeclareOutput<JointCommand>("command", "N m", &TorqueQp::CalcCommand, AllInputs(*this));
+  last_ = DeclareState<JointCommand>("last_command", JointCommand{});
+  work_ = DeclareScratch<Work>("qp", [this] {
+    Work w;
+    for (int mask = 1; mask <= 3; ++mask) {
+      const int ns = Count(mask), nsw = 2 - ns;
+      const int n = 12 + 6 * ns + 3 * nsw, n_eq = 6 + 3 * ns, n_in = 5 * ns + 6 * nsw;
+      w.problem[mask].Resize(n, n_eq, n_in);
+      w.solver[mask] = make_solver_();
+      if (auto* dense = dynamic_cast<DenseQpSolver*>(w.solver[mask].get())) dense->Reserve(n, n_eq, n_in);
+      w.x[mask] = Eigen::VectorXd::Zero(n);
+    }
+    return w;
+  });
+}
+
+void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
+  const RobotModel& m = *ctx.input(model_).model;
+  const GaitState& g = ctx.input(gait_);
+  const ContactPlan& plan = ctx.input(plan_);
+  const Vector12d& qdd_d = ctx.input(qdd_);
+  *out = ctx.state(last_);
+  const int mask = (g.stance[0] ? 1 : 0) | (g.stance[1] ? 2 : 0);
+  if (mask == 0 || !qdd_d.allFinite() || !plan.forces.allFinite()) {
+    ++out->qp_failures;
+    return;
+  }
+  const int ns = Count(mask), nsw = 2 - ns;
+  const int iF = 0, iQ = 3 * ns, iE = iQ + 12, iH = iE + 3 * ns;
+  Work& w = ctx.scratch(work_);
+  QpProblem& qp = w.problem[mask];
+  const Matrix12d M = m.mass_matrix();
+  const Vector12d h = m.bias_forces();
+  const Eigen::Matrix<double, 12, 1> v = m.v();
+  // Stacked stance Jacobian (rows of stance feet) and the planned forces.
+  Eigen::Matrix<double, 6, 12> Jst = Eigen::Matrix<double, 6, 12>::Zero();
+  Vector6d Fstar = Vector6d::Zero(), Jdv = Vector6d::Zero();
+  int k = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!g.stance[i]) continue;
+    Jst.middleRows<3>(3 * k) = m.foot_jacobian(i);
+    Jdv.segment<3>(3 * k) = m.foot_jacobian_dot_v(i);
+    Fstar.segment<3>(3 * k) = plan.forces.segment<3>(3 * i);
+    ++k;
+  }
+  const Eigen::Matrix<double, 6, 6> JfT = Jst.leftCols<6>().transpose();  // S_f J_st' (6 x 3ns used)
+
+  qp.H.setZero();
+  qp.g.setZero();
+  const Eigen::Matrix<double, 6, 6> HF = JfT.transpose() * config_.w1.asDiagonal() * JfT +
+                                         config_.w_force * Eigen::Matrix<double, 6, 6>::Identity();
+  qp.H.block(iF, iF, 3 * ns, 3 * ns) = HF.topLeftCorner(3 * ns, 3 * ns);
+  qp.H.block(iQ, iQ, 12, 12).diagonal() = config_.w2;
+  qp.H.block(iE, iE, 3 * ns, 3 * ns).diagonal().setConstant(config_.w_eps);
+  if (nsw > 0) qp.H.block(iH, iH, 3 * nsw, 3 * nsw).diagonal().setConstant(config_.w_eta);
+
+  // Equalities: floating-base dynamics, then the stance-foot acceleration slacks.
+  qp.A_eq.setZero();
+  qp.A_eq.block(0, iQ, 6, 12) = M.topRows<6>();
+  qp.A_eq.block(0, iF, 6, 3 * ns) = -JfT.leftCols(3 * ns);
+  qp.b_eq.head<6>() = JfT.leftCols(3 * ns) * Fstar.head(3 * ns) - h.head<6>() - M.topRows<6>() * qdd_d;
+  qp.A_eq.block(6, iQ, 3 * ns, 12) = Jst.topRows(3 * ns);
+  qp.A_eq.block(6, iE, 3 * ns, 3 * ns).diagonal().setConstant(-1.0);
+  qp.b_eq.segment(6, 3 * ns) = -(Jst.topRows(3 * ns) * qdd_d + Jdv.head(3 * ns));
+
+  // Inequalities: friction pyramid on F* + dF per stance foot, swing slacks per swing foot.
+  qp.A_in.setZero();
+  int r = 0;
+  for (int s = 0; s < ns; ++s) {
+    const int col = iF + 3 * s;
+    const Eigen::Vector3d F = Fstar.segment<3>(3 * s);
+    for (int axis = 0; axis < 2; ++axis) {
+      qp.A_in(r, col + axis) = 1.0;
+      qp.A_in(r, col + 2) = -config_.mu;  // F_a - mu Fz <= 0
+      qp.lower(r) = -kInf;
+      qp.upper(r) = -(F[axis] - config_.mu * F.z());
+      ++r;
+      qp.A_in(r, col + axis) = 1.0;
+      qp.A_in(r, col + 2) = config_.mu;  // F_a + mu Fz >= 0
+      qp.lower(r) = -(F[axis] + config_.mu * F.z());
+      qp.upper(r) = kInf;
+      ++r;
+    }
+    qp.A_in(r, col + 2) = 1.0;  // 0 <= Fz <= Fz_max
+    qp.lower(r) = -F.z();
+    qp.upper(r) = config_.fz_max - F.z();
+    ++r;
+  }
+  int sw = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (g.stance[i]) continue;
+    const auto& J = m.foot_jacobian(i);
+    for (int a = 0; a < 3; ++a) {
+      qp.A_in.block(r, iQ, 1, 12) = J.row(a);
+      qp.A_in(r, iH + 3 * sw + a) = -1.0;  // J dqdd - eta <= 0
+      qp.lower(r) = -kInf;
+      qp.upper(r) = 0.0;
+      ++r;
+      qp.A_in.block(r, iQ, 1, 12) = J.row(a);
+      qp.A_in(r, iH + 3 * sw + a) = 1.0;  // J dqdd + eta >= 0
+      qp.lower(r) = 0.0;
+      qp.upper(r) = kInf;
+      ++r;
+    }
+    ++sw;
+  }
+  Eigen::VectorXd& x = w.x[mask];
+  if (w.solver[mask]->Solve(qp, &x) != QpStatus::kSolved) {
+    ++out->qp_failures;
+    return;
+  }
+  Vector12d qdd = qdd_d + x.segment<12>(iQ);
+  Vector6d F = Fstar;
+  F.head(3 * ns) += x.head(3 * ns);
+  const Vector12d gen = M * qdd + h - Jst.topRows(3 * ns).transpose() * F.head(3 * ns);
+  const Vector6d tau = gen.tail<6>();
+  if (!tau.allFinite()) {
+    ++out->qp_failures;
+    return;
+  }
+  out->tau = tau;
+}
+
+void TorqueQp::Update(Context& ctx) const { ctx.mutable_state(last_) = ctx.output(command_); }
+
+}  // namespace braver

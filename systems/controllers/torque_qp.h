@@ -1,0 +1,73 @@
+#pragma once
+// TorqueQp: the paper's final torque optimization (eq. 29). Given the whole-body planner's
+// q_ddot^d and the trunk planner's F*, it finds small corrections delta = [dF, dq_ddot] and
+// slacks zeta = [eps, eta] such that the floating-base dynamics hold exactly:
+//   min  ||W*_com,d - W_com||^2_W1 + ||q_ddot^d - q_ddot||^2_W2 + ||zeta||^2_W3
+//   s.t. S_f (M q_ddot + h) = S_f J_st' F                       (6 floating-base rows of eq. 1)
+//        eps_i = J_st,i q_ddot + J_st,i_dot v                  (relaxed stance: foot acceleration)
+//        -eta_j <= J_sw,j (q_ddot - q_ddot^d) <= eta_j         (relaxed swing tracking)
+//        friction pyramid and 0 <= Fz <= Fz_max on F = F* + dF
+// with q_ddot = q_ddot^d + dq_ddot. W*_com,d - W_com = S_f J_st' (F* - F) = -S_f J_st' dF.
+// Then tau^cmd = S_j (M q_ddot + h - J_st' F): the joint rows of eq. 1.
+// The QP has 12 + 6 n_st + 3 n_sw variables (24 in double support, 21 in single), 6 + 3 n_st
+// equalities and 5 n_st + 6 n_sw inequality rows; one preallocated problem per contact set, solved
+// by the dense active-set solver (or any QpSolver). A failed solve keeps the last good tau^cmd
+// and counts the failure; tau^cmd is never NaN.
+//
+// Ports: inputs model ModelView, gait GaitState, plan ContactPlan (F*), qdd Vector<12>
+//        (q_ddot^d); output command JointCommand (tau^cmd, N m; failures).
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "solvers/qp_solver.h"
+#include "systems/controllers/controller_types.h"
+#include "systems/controllers/robot_model_block.h"
+#include "systems/framework/context.h"
+#include "systems/framework/system.h"
+
+namespace braver {
+
+struct TorqueQpConfig {
+  Vector6d w1 = Vector6d::Constant(1.0);                       // floating-base wrench weights
+  double w_force = 1e-3;                                        // regularization of dF
+  Vector12d w2 = (Vector12d() << Vector6d::Constant(10.0), Vector6d::Constant(0.1)).finished();  // dq_ddot
+  double w_eps = 1e3;                                           // stance-foot acceleration slack
+  double w_eta = 10.0;                                          // swing-foot slack
+  double mu = 0.6;
+  double fz_max = 300.0;                                        // N
+};
+
+class TorqueQp final : public System {
+ public:
+  // `make_solver` makes one solver per contact set and context (dense by default).
+  using SolverFactory = std::function<std::unique_ptr<QpSolver>()>;
+  TorqueQp(std::string name, const TorqueQpConfig& config, double period_s, SolverFactory make_solver = nullptr);
+  std::string kind() const override { return "TorqueQP"; }
+  InputPort<ModelView> model() const { return model_; }
+  InputPort<GaitState> gait() const { return gait_; }
+  InputPort<ContactPlan> plan() const { return plan_; }
+  InputPort<Vector12d> qdd() const { return qdd_; }
+  OutputPort<JointCommand> command() const { return command_; }
+  void Update(Context& ctx) const override;
+
+ private:
+  struct Work {
+    QpProblem problem[4];
+    std::unique_ptr<QpSolver> solver[4];
+    Eigen::VectorXd x[4];
+  };
+  void CalcCommand(const Context& ctx, JointCommand* out) const;
+
+  TorqueQpConfig config_;
+  SolverFactory make_solver_;
+  InputPort<ModelView> model_;
+  InputPort<GaitState> gait_;
+  InputPort<ContactPlan> plan_;
+  InputPort<Vector12d> qdd_;
+  OutputPort<JointCommand> command_;
+  StateIndex<JointCommand> last_;
+  StateIndex<Work> work_;
+};
+
+}  // namespace braver

@@ -1,0 +1,86 @@
+#include "systems/controllers/whole_body_planner.h"
+
+#include "systems/controllers/trunk_planner.h"
+
+namespace braver {
+
+int FillTasks(const RobotModel& m, const GaitState& g, const BodyReference& body, const SwingReference& swing,
+              const TaskGains& k, Task tasks[4]) {
+  const Eigen::Matrix<double, 12, 1> v = m.v();
+  // 1. Stance feet.
+  int rows = 0;
+  for (int i = 0; i < kNumLegs; ++i) rows += g.stance[i] ? 3 : 0;
+  tasks[0].Resize(rows);
+  int r = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (!g.stance[i]) continue;
+    tasks[0].J.middleRows(r, 3) = m.foot_jacobian(i);
+    tasks[0].Jdot_v.segment(r, 3) = m.foot_jacobian_dot_v(i);
+    r += 3;
+  }
+  // 2. Body orientation.
+  tasks[1].Resize(3);
+  tasks[1].J.leftCols<3>().setIdentity();
+  const Eigen::Vector3d w = v.head<3>();
+  tasks[1].error = RotationError(body.rotation, m.torso_rotation());
+  tasks[1].xd = body.omega;
+  tasks[1].xdd = k.kp_rot.cwiseProduct(tasks[1].error) + k.kd_rot.cwiseProduct(body.omega - w);
+  // 3. CoM position.
+  tasks[2].Resize(3);
+  tasks[2].J = m.com_jacobian();
+  tasks[2].error = body.com - m.com_position();
+  tasks[2].xd = body.com_vel;
+  tasks[2].xdd = k.kp_com.cwiseProduct(tasks[2].error) + k.kd_com.cwiseProduct(body.com_vel - m.com_velocity());
+  // 4. Swing feet.
+  rows = 0;
+  for (int i = 0; i < kNumLegs; ++i) rows += g.stance[i] ? 0 : 3;
+  if (rows == 0) return 3;
+  tasks[3].Resize(rows);
+  r = 0;
+  for (int i = 0; i < kNumLegs; ++i) {
+    if (g.stance[i]) continue;
+    const Eigen::Vector3d p = m.foot_position(i);
+    const Eigen::Vector3d pd = m.foot_jacobian(i) * v;
+    tasks[3].J.middleRows(r, 3) = m.foot_jacobian(i);
+    tasks[3].Jdot_v.segment(r, 3) = m.foot_jacobian_dot_v(i);
+    tasks[3].error.segment(r, 3) = swing.p[i] - p;
+    tasks[3].xd.segment(r, 3) = swing.v[i];
+    tasks[3].xdd.segment(r, 3) =
+        swing.a[i] + k.kp_swing.cwiseProduct(swing.p[i] - p) + k.kd_swing.cwiseProduct(swing.v[i] - pd);
+    r += 3;
+  }
+  return 4;
+}
+
+WholeBodyPlanner::WholeBodyPlanner(std::string name, const TaskGains& gains, double period_s)
+    : System(std::move(name)), gains_(gains) {
+  DeclarePeriod(period_s);
+  model_ = DeclareInput<ModelView>("model");
+  gait_ = DeclareInput<GaitState>("gait");
+  body_ = DeclareInput<BodyReference>("body");
+  swing_ = DeclareInput<SwingReference>("swing");
+  qdd_ = DeclareOutput<Vector12d>("qdd", "rad/s^2", &WholeBodyPlanner::CalcQdd, AllInputs(*this));
+}
+
+void WholeBodyPlanner::CalcQdd(const Context& ctx, Vector12d* out) const {
+  const RobotModel& m = *ctx.input(model_).model;
+  Task tasks[4];
+  const int n = FillTasks(m, ctx.input(gait_), ctx.input(body_), ctx.input(swing_), gains_, tasks);
+  const Matrix12d M = m.mass_matrix();
+  const Matrix12d Minv = M.llt().solve(Matrix12d::Identity());
+  Vector12d qdd = Vector12d::Zero();
+  Matrix12d N = Matrix12d::Identity();
+  TaskInverse Jinv;
+  for (int i = 0; i < n; ++i) {
+    const Task& t = tasks[i];
+    if (t.J.rows() == 0) continue;
+    const TaskJacobian Jpre = t.J * N;
+    DynamicallyConsistentInverse(Jpre, Minv, gains_.damping, &Jinv);
+    const TaskVector rhs = (i == 0 ? TaskVector(-t.Jdot_v) : TaskVector(t.xdd - t.Jdot_v)) - t.J * qdd;
+    qdd += Jinv * rhs;
+    N = N * (Matrix12d::Identity() - Jinv * Jpre);
+  }
+  *out = qdd;
+}
+
+}  // namespace braver
