@@ -27,13 +27,16 @@ class Adder final : public System {
       ThrowParameterError(*this, "num_inputs", "be an integer >= 1", std::to_string(num_inputs));
     }
     if (signs_.empty()) signs_.assign(num_inputs, 1.0);
-    const Eigen::Map<const Eigen::VectorXd> s(signs_.data(), static_cast<Eigen::Index>(signs_.size()));
+    const Eigen::Map<const Eigen::VectorXd> s(signs_.data(),
+                                              static_cast<Eigen::Index>(signs_.size()));
     if (static_cast<int>(signs_.size()) != num_inputs) {
-      ThrowParameterError(*this, "signs", "have one entry per input (" + std::to_string(num_inputs) + ")",
+      ThrowParameterError(*this, "signs",
+                          "have one entry per input (" + std::to_string(num_inputs) + ")",
                           FormatValue(s));
     }
     for (double v : signs_) {
-      if (v != 1.0 && v != -1.0) ThrowParameterError(*this, "signs", "contain only +1 and -1", FormatValue(s));
+      if (v != 1.0 && v != -1.0)
+        ThrowParameterError(*this, "signs", "contain only +1 and -1", FormatValue(s));
     }
     CheckPeriod(*this, period_s, false);
     DeclarePeriod(period_s);

@@ -36,7 +36,9 @@ class Demux final : public System {
 
  private:
   template <int I>
-  void CalcComponent(const Context& ctx, double* y) const { *y = ctx.input(u_)[I]; }
+  void CalcComponent(const Context& ctx, double* y) const {
+    *y = ctx.input(u_)[I];
+  }
 
   template <int... I>
   OutputPort<double> DeclareComponent(int i, std::integer_sequence<int, I...>) {

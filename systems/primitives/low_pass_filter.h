@@ -7,9 +7,11 @@
 //
 //   y_k = g y_{k-1} + (1 - g) u_k,        y_{-1} = `initial` (default 0).
 //
-// The cut-off is given in Hz (`cutoff_hz` = f_c); lambda is in rad/s. dt is the block's own
-// sample period (`period`, required > 0). A unit step u_k = 1 from y_{-1} = 0 gives
-// y_k = 1 - g^(k+1). Feeding u == `initial` keeps y constant from the first sample.
+// Units: cutoff in Hz, lambda in rad/s. The parameter `cutoff_hz` is f_c in Hz and the filter
+// uses lambda = 2 pi f_c rad/s; dt is the block's own sample period (`period`, s, required > 0).
+// (The paper's Fig. 6 "cut-off 500 Hz" at 500 Hz gives g = exp(-2 pi) = 0.0019: nearly y = u.)
+// A unit step u_k = 1 from y_{-1} = 0 gives y_k = 1 - g^(k+1). Feeding u == `initial` keeps y
+// constant from the first sample.
 //
 // Ports:
 //   input  u  Vector<N>  the signal (any unit)

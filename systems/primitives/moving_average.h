@@ -12,8 +12,9 @@
 // S of them: y_k = (S + u_k) / min(k + 1, W). Drift: the running sum would accumulate rounding
 // over long runs, so a second accumulator F sums the inputs as they enter the ring; each time
 // the ring wraps (every W - 1 samples) F holds an exact re-summation of the ring's contents and
-// replaces S. The error of S is thus bounded by about 3 W eps max|u| at any time, however long
-// the run (no growth with the number of samples), and no sample costs more than another.
+// replaces S. S is thus never more than W - 1 additions and W - 1 updates away from a fresh sum:
+// the error of y stays within a small multiple of W eps max|u| (worst case; typically far less)
+// however long the run, and no sample costs more than another.
 //
 // With `enabled` = false the block is a pass-through, y_k = u_k (the paper's MAF switched off),
 // with no state.
@@ -41,7 +42,7 @@ class MovingAverage final : public System {
   // The filter's memory: the previous min(k, W - 1) inputs and their sums.
   struct Memory {
     static constexpr const char* kTypeName = "MovingAverage::Memory";
-    std::vector<Vec> ring;  // capacity W - 1, allocated once when the Context is made
+    std::vector<Vec> ring;    // capacity W - 1, allocated once when the Context is made
     Vec sum = Vec::Zero();    // S: the sum of the ring's entries
     Vec fresh = Vec::Zero();  // F: the sum of the entries written since the ring last wrapped
     int head = 0;             // the slot the next input goes to (it holds the oldest entry)
@@ -51,7 +52,8 @@ class MovingAverage final : public System {
   // window: W, samples (>= 1). period_s: dt, s (> 0). enabled: false makes y = u.
   MovingAverage(std::string name, int window, double period_s, bool enabled = true)
       : System(std::move(name)), window_(window), enabled_(enabled) {
-    if (window < 1) ThrowParameterError(*this, "window", "be an integer >= 1 (samples)", std::to_string(window));
+    if (window < 1)
+      ThrowParameterError(*this, "window", "be an integer >= 1 (samples)", std::to_string(window));
     CheckPeriod(*this, period_s, true);
     DeclarePeriod(period_s);
     u_ = DeclareInput<Vec>("u");

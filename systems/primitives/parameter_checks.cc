@@ -32,7 +32,8 @@ static std::string WithUnit(const std::string& text, const std::string& unit) {
 }
 
 void CheckFinite(const System& block, const std::string& key, double v, const std::string& unit) {
-  if (!std::isfinite(v)) ThrowParameterError(block, key, WithUnit("be a finite number", unit), FormatValue(v));
+  if (!std::isfinite(v))
+    ThrowParameterError(block, key, WithUnit("be a finite number", unit), FormatValue(v));
 }
 
 void CheckFinite(const System& block, const std::string& key,

@@ -24,7 +24,10 @@ class PulseSource final : public System {
 
   PulseSource(std::string name, const Vec& amplitude, double start_s, double duration_s,
               double period_s = 0.0)
-      : System(std::move(name)), amplitude_(amplitude), start_(start_s), end_(start_s + duration_s) {
+      : System(std::move(name)),
+        amplitude_(amplitude),
+        start_(start_s),
+        end_(start_s + duration_s) {
     CheckFinite(*this, "amplitude", amplitude_);
     CheckFinite(*this, "start_s", start_, "s");
     CheckPositive(*this, "duration_s", duration_s, "s");

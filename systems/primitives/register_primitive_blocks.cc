@@ -32,11 +32,16 @@ template <class F>
 Made WithSize(const Params& p, F make) {
   const int n = p.GetInt("size", 1);
   switch (n) {
-    case 1: return make(std::integral_constant<int, 1>{});
-    case 2: return make(std::integral_constant<int, 2>{});
-    case 3: return make(std::integral_constant<int, 3>{});
-    case 6: return make(std::integral_constant<int, 6>{});
-    case 12: return make(std::integral_constant<int, 12>{});
+    case 1:
+      return make(std::integral_constant<int, 1>{});
+    case 2:
+      return make(std::integral_constant<int, 2>{});
+    case 3:
+      return make(std::integral_constant<int, 3>{});
+    case 6:
+      return make(std::integral_constant<int, 6>{});
+    case 12:
+      return make(std::integral_constant<int, 12>{});
   }
   std::string sizes;
   for (int s : kPrimitiveSizes) sizes += (sizes.empty() ? "" : ", ") + std::to_string(s);
@@ -55,11 +60,11 @@ Made Construct(const Params& p, A&&... args) {
 }
 
 template <int N>
-Eigen::Matrix<double, N, 1> Vec(const Params& p, const std::string& key) {
+Eigen::Matrix<double, N, 1> VectorParam(const Params& p, const std::string& key) {
   return p.GetVector(key, N);
 }
 template <int N>
-Eigen::Matrix<double, N, 1> Vec(const Params& p, const std::string& key, double fallback) {
+Eigen::Matrix<double, N, 1> VectorParam(const Params& p, const std::string& key, double fallback) {
   return p.GetVector(key, N, fallback);
 }
 
@@ -87,13 +92,16 @@ void Add(BlockRegistry& r, const std::string& type, const std::string& summary, 
 }  // namespace
 
 void RegisterPrimitiveBlocks(BlockRegistry& r) {
-  Add(r, "LowPassFilter", "first-order low-pass y = g y_prev + (1-g) u, g = exp(-2 pi cutoff_hz period) (eq. 4)",
+  Add(r, "LowPassFilter",
+      "first-order low-pass y = g y_prev + (1-g) u, g = exp(-2 pi cutoff_hz period) (eq. 4)",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
         const double cutoff = p.GetDouble("cutoff_hz"), period = p.GetDouble("period");
-        return Construct<LowPassFilter<N>>(p, name, cutoff, period, Vec<N>(p, "initial", 0.0));
+        return Construct<LowPassFilter<N>>(p, name, cutoff, period,
+                                           VectorParam<N>(p, "initial", 0.0));
       });
-  Add(r, "MovingAverage", "mean of the last `window` samples (eq. 18); enabled: false passes u through",
+  Add(r, "MovingAverage",
+      "mean of the last `window` samples (eq. 18); enabled: false passes u through",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
         const int window = p.GetInt("window");
@@ -108,26 +116,25 @@ void RegisterPrimitiveBlocks(BlockRegistry& r) {
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
         const double period = Period(p);
-        return Construct<UnitDelay<N>>(p, name, period, Vec<N>(p, "initial", 0.0));
+        return Construct<UnitDelay<N>>(p, name, period, VectorParam<N>(p, "initial", 0.0));
       });
   Add(r, "Gain", "y = k u (k scalar or per component)",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto k = Vec<N>(p, "k");
+        const auto k = VectorParam<N>(p, "k");
         return Construct<Gain<N>>(p, name, k, Period(p));
       });
   Add(r, "Saturation", "y = min(max(u, lower), upper) per component",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto lower = Vec<N>(p, "lower"), upper = Vec<N>(p, "upper");
+        const auto lower = VectorParam<N>(p, "lower"), upper = VectorParam<N>(p, "upper");
         return Construct<Saturation<N>>(p, name, lower, upper, Period(p));
       });
-  Add(r, "Constant", "y = value",
-      [](const std::string& name, const Params& p, auto n) {
-        constexpr int N = decltype(n)::value;
-        const auto value = Vec<N>(p, "value");
-        return Construct<Constant<N>>(p, name, value, Period(p));
-      });
+  Add(r, "Constant", "y = value", [](const std::string& name, const Params& p, auto n) {
+    constexpr int N = decltype(n)::value;
+    const auto value = VectorParam<N>(p, "value");
+    return Construct<Constant<N>>(p, name, value, Period(p));
+  });
   Add(r, "Adder", "y = sum of signs[i] * u<i> over num_inputs inputs u0, u1, ...",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
@@ -139,35 +146,37 @@ void RegisterPrimitiveBlocks(BlockRegistry& r) {
   Add(r, "SineSource", "y = offset + amplitude sin(2 pi frequency_hz t + phase_rad)",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto a = Vec<N>(p, "amplitude"), f = Vec<N>(p, "frequency_hz");
-        const auto phase = Vec<N>(p, "phase_rad", 0.0), offset = Vec<N>(p, "offset", 0.0);
+        const auto a = VectorParam<N>(p, "amplitude"), f = VectorParam<N>(p, "frequency_hz");
+        const auto phase = VectorParam<N>(p, "phase_rad", 0.0),
+                   offset = VectorParam<N>(p, "offset", 0.0);
         return Construct<SineSource<N>>(p, name, a, f, phase, offset, Period(p));
       });
   Add(r, "StepSource", "y = amplitude for t >= start_s, else 0",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto a = Vec<N>(p, "amplitude");
+        const auto a = VectorParam<N>(p, "amplitude");
         const double start = p.GetDouble("start_s", 0.0);
         return Construct<StepSource<N>>(p, name, a, start, Period(p));
       });
   Add(r, "PulseSource", "y = amplitude for start_s <= t < start_s + duration_s, else 0",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto a = Vec<N>(p, "amplitude");
+        const auto a = VectorParam<N>(p, "amplitude");
         const double start = p.GetDouble("start_s", 0.0), duration = p.GetDouble("duration_s");
         return Construct<PulseSource<N>>(p, name, a, start, duration, Period(p));
       });
-  Add(r, "SquareSource", "y = +amplitude in the first half of each cycle, -amplitude in the second, from start_s",
+  Add(r, "SquareSource",
+      "y = +amplitude in the first half of each cycle, -amplitude in the second, from start_s",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto a = Vec<N>(p, "amplitude");
+        const auto a = VectorParam<N>(p, "amplitude");
         const double f = p.GetDouble("frequency_hz"), start = p.GetDouble("start_s", 0.0);
         return Construct<SquareSource<N>>(p, name, a, f, start, Period(p));
       });
   Add(r, "GaussianNoise", "y = u + n, n ~ N(0, stddev^2) per component, seeded",
       [](const std::string& name, const Params& p, auto n) {
         constexpr int N = decltype(n)::value;
-        const auto stddev = Vec<N>(p, "stddev");
+        const auto stddev = VectorParam<N>(p, "stddev");
         const std::uint64_t seed = Seed(p);
         return Construct<GaussianNoise<N>>(p, name, stddev, seed, Period(p));
       });

@@ -46,7 +46,8 @@ class Saturation final : public System {
  private:
   void CalcY(const Context& ctx, Vec* y) const {
     const Vec& u = ctx.input(u_);
-    for (int i = 0; i < N; ++i) (*y)[i] = u[i] < lower_[i] ? lower_[i] : (u[i] > upper_[i] ? upper_[i] : u[i]);
+    for (int i = 0; i < N; ++i)
+      (*y)[i] = u[i] < lower_[i] ? lower_[i] : (u[i] > upper_[i] ? upper_[i] : u[i]);
   }
 
   Vec lower_, upper_;

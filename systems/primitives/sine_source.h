@@ -44,7 +44,8 @@ class SineSource final : public System {
   // The formula, for any time t (s).
   Vec ValueAt(double t) const {
     Vec y;
-    for (int i = 0; i < N; ++i) y[i] = offset_[i] + amplitude_[i] * std::sin(omega_[i] * t + phase_[i]);
+    for (int i = 0; i < N; ++i)
+      y[i] = offset_[i] + amplitude_[i] * std::sin(omega_[i] * t + phase_[i]);
     return y;
   }
 

@@ -43,7 +43,8 @@ TEST(Adder, UnconnectedTermIsABuildError) {
 
 TEST(Adder, RejectsBadParameters) {
   test::ExpectInputError([] { Adder<2>("sum", 0); }, {"Adder<2> 'sum'", "'num_inputs'"});
-  test::ExpectInputError([] { Adder<2>("sum", 2, {1.0}); }, {"'sum'", "'signs'", "one entry per input"});
+  test::ExpectInputError([] { Adder<2>("sum", 2, {1.0}); },
+                         {"'sum'", "'signs'", "one entry per input"});
   test::ExpectInputError([] { Adder<2>("sum", 2, {1.0, 2.0}); }, {"'sum'", "'signs'", "+1 and -1"});
   test::ExpectInputError([] { Adder<2>("sum", 2, {}, -1.0); }, {"'sum'", "'period'"});
 }

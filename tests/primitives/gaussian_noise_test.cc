@@ -21,7 +21,8 @@ using V3 = Eigen::Vector3d;
 // `period`), all through one Simulator; a fresh diagram and Context per call.
 std::vector<V3> NoiseRun(const V3& stddev, std::uint64_t seed, long ticks, double period = 0.0) {
   DiagramBuilder b;
-  auto& src = b.Add<SineSource<3>>("src", V3(1, 2, 3), V3(1, 5, 9), V3::Zero(), V3(0, 1, -1), period);
+  auto& src =
+      b.Add<SineSource<3>>("src", V3(1, 2, 3), V3(1, 5, 9), V3::Zero(), V3(0, 1, -1), period);
   auto& noise = b.Add<GaussianNoise<3>>("noise", stddev, seed, period);
   b.Connect(src.y(), noise.u());
   auto diagram = b.Build();
@@ -107,7 +108,8 @@ TEST(GaussianNoise, SampleStatistics) {
   const double corr01 = cov01 / (n - 1) / (stddev[0] * stddev[1]);
   const double autocorr = lag0 / (n - 1) / var[0];
   for (int i = 0; i < 2; ++i) {
-    test::Report("noise mean error / sigma, component " + std::to_string(i), std::abs(mean[i]) / sigma[i]);
+    test::Report("noise mean error / sigma, component " + std::to_string(i),
+                 std::abs(mean[i]) / sigma[i]);
     test::Report("noise stddev relative error, component " + std::to_string(i),
                  std::abs(stddev[i] - sigma[i]) / sigma[i]);
     EXPECT_LT(std::abs(mean[i]), 5.0 * sigma[i] / std::sqrt(double(n)));
@@ -122,7 +124,8 @@ TEST(GaussianNoise, SampleStatistics) {
 }
 
 TEST(GaussianNoise, RejectsBadParameters) {
-  test::ExpectInputError([] { GaussianNoise<3>("n", V3(1, -0.1, 1), 0); }, {"GaussianNoise<3> 'n'", "'stddev'"});
+  test::ExpectInputError([] { GaussianNoise<3>("n", V3(1, -0.1, 1), 0); },
+                         {"GaussianNoise<3> 'n'", "'stddev'"});
   test::ExpectInputError([] { GaussianNoise<3>("n", V3(1, NAN, 1), 0); }, {"'n'", "'stddev'"});
   test::ExpectInputError([] { GaussianNoise<1>("n", 1.0, 0, -1.0); }, {"'n'", "'period'"});
 }

@@ -89,12 +89,14 @@ TEST(LowPassFilter, FreshRunRepeats) {
 TEST(LowPassFilter, RejectsBadParameters) {
   const double nan = std::nan("");
   for (double c : {0.0, -1.0, nan, HUGE_VAL}) {
-    ExpectInputError([&] { LowPassFilter<1>("lpf", c, 0.002); }, {"LowPassFilter<1> 'lpf'", "'cutoff_hz'", "Hz"});
+    ExpectInputError([&] { LowPassFilter<1>("lpf", c, 0.002); },
+                     {"LowPassFilter<1> 'lpf'", "'cutoff_hz'", "Hz"});
   }
   for (double p : {0.0, -0.002, nan}) {
     ExpectInputError([&] { LowPassFilter<1>("lpf", 5.0, p); }, {"'lpf'", "'period'"});
   }
-  ExpectInputError([&] { LowPassFilter<3>("lpf", 5.0, 0.002, V3(0, nan, 0)); }, {"'lpf'", "'initial'"});
+  ExpectInputError([&] { LowPassFilter<3>("lpf", 5.0, 0.002, V3(0, nan, 0)); },
+                   {"'lpf'", "'initial'"});
 }
 
 }  // namespace

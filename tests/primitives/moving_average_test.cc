@@ -98,7 +98,8 @@ TEST(MovingAverage, NoDriftOverTenMillionSamples) {
       naive_err = std::max(naive_err, static_cast<double>(std::abs(naive_sum / window - exact)));
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   test::Report("moving average drift after 1e7 samples", max_err);
   test::Report("plain running sum drift after 1e7 samples (for comparison)", naive_err);
   test::Report("seconds for 1e7 samples (with the reference)", seconds);
@@ -127,9 +128,11 @@ TEST(MovingAverage, InitializeForgetsThePast) {
 }
 
 TEST(MovingAverage, RejectsBadParameters) {
-  for (int w : {0, -3}) ExpectInputError([&] { MovingAverage<1>("maf", w, 0.002); }, {"'maf'", "'window'"});
+  for (int w : {0, -3})
+    ExpectInputError([&] { MovingAverage<1>("maf", w, 0.002); }, {"'maf'", "'window'"});
   for (double p : {0.0, -1.0, std::nan("")}) {
-    ExpectInputError([&] { MovingAverage<1>("maf", 10, p); }, {"MovingAverage<1> 'maf'", "'period'"});
+    ExpectInputError([&] { MovingAverage<1>("maf", 10, p); },
+                     {"MovingAverage<1> 'maf'", "'period'"});
   }
 }
 

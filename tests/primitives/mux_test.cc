@@ -41,7 +41,8 @@ TEST(Mux, ConnectingAVectorToAScalarInputIsAnError) {
   b.Add<SineSource<3>>("s", V3::Ones(), V3::Ones());
   b.Add<Mux<3>>("mux");
   b.Connect("s.y", "mux.u0");
-  test::ExpectInputError([&] { b.Build(); }, {"type mismatch", "s.y", "Vector<3>", "mux.u0", "double"});
+  test::ExpectInputError([&] { b.Build(); },
+                         {"type mismatch", "s.y", "Vector<3>", "mux.u0", "double"});
 }
 
 TEST(Mux, RejectsBadPeriod) {

@@ -27,6 +27,9 @@ namespace {
 long g_allocations = 0;
 }
 
+// The replaced operators below pair malloc with free; GCC cannot see that and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -93,7 +96,7 @@ TEST(Primitives, TicksAllocateNothing) {
   sim.AdvanceTo(0.01);
   const long before = g_allocations;
   EXPECT_GT(before, 0);  // the counter sees the allocations of Build and the Context
-  sim.AdvanceTo(5.0);  // 10^4 ticks, past every edge of the sources and many wraps of the ring
+  sim.AdvanceTo(5.0);    // 10^4 ticks, past every edge of the sources and many wraps of the ring
   EXPECT_EQ(g_allocations - before, 0);
   EXPECT_TRUE(sim.context().Get(mux.y()).allFinite());
 }

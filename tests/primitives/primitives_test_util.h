@@ -20,7 +20,8 @@ void ExpectInputError(F f, const std::vector<std::string>& parts) {
     ADD_FAILURE() << "no InputError thrown; expected one mentioning '" << parts.front() << "'";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    for (const auto& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+    for (const auto& p : parts)
+      EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
   }
 }
 

@@ -34,11 +34,13 @@ TEST(PulseSource, OnDuringItsHalfOpenInterval) {
 }
 
 TEST(PulseSource, RejectsBadParameters) {
-  test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), 0.0, 0.0); }, {"PulseSource<2> 'p'", "'duration_s'"});
+  test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), 0.0, 0.0); },
+                         {"PulseSource<2> 'p'", "'duration_s'"});
   test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), 0.0, -1.0); }, {"'p'", "'duration_s'"});
   test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), NAN, 1.0); }, {"'p'", "'start_s'"});
   test::ExpectInputError([] { PulseSource<2>("p", V2(NAN, 1), 0.0, 1.0); }, {"'p'", "'amplitude'"});
-  test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), 0.0, 1.0, -1.0); }, {"'p'", "'period'"});
+  test::ExpectInputError([] { PulseSource<2>("p", V2(1, 1), 0.0, 1.0, -1.0); },
+                         {"'p'", "'period'"});
 }
 
 }  // namespace

@@ -80,7 +80,8 @@ TEST(RegisterPrimitiveBlocks, ParametersReachTheBlock) {
   auto lpf = Make("LowPassFilter", "{size: 3, period: 0.002, cutoff_hz: 5, initial: [1, 2, 3]}");
   EXPECT_EQ(lpf->period(), 0.002);
   EXPECT_DOUBLE_EQ(static_cast<LowPassFilter<3>&>(*lpf).pole(), std::exp(-2 * M_PI * 5 * 0.002));
-  auto noise = Make("GaussianNoise", "{size: 2, stddev: [0.1, 0.2], seed: 18446744073709551615, period: 0.004}");
+  auto noise = Make("GaussianNoise",
+                    "{size: 2, stddev: [0.1, 0.2], seed: 18446744073709551615, period: 0.004}");
   auto& gn = static_cast<GaussianNoise<2>&>(*noise);
   EXPECT_EQ(gn.seed(), 18446744073709551615ull);
   EXPECT_EQ(gn.stddev(), Eigen::Vector2d(0.1, 0.2));
@@ -113,15 +114,20 @@ TEST(RegisterPrimitiveBlocks, RejectsUnknownAndMissingParameters) {
 TEST(RegisterPrimitiveBlocks, BlockErrorsCarryTheSpecLocation) {
   ExpectInputError([] { Make("LowPassFilter", "{period: 0.002, cutoff_hz: -5}"); },
                    {"spec.yaml:7, block 'b'", "LowPassFilter<1> 'b'", "'cutoff_hz'", "got -5"});
-  ExpectInputError([] { Make("MovingAverage", "{period: 0.002, window: 0}"); }, {"spec.yaml:7", "'window'"});
-  ExpectInputError([] { Make("MovingAverage", "{period: 0.002, window: 2.5}"); }, {"spec.yaml:7", "'window'", "integer"});
-  ExpectInputError([] { Make("Saturation", "{lower: 1, upper: 0}"); }, {"spec.yaml:7", "'lower'", "'upper'"});
-  ExpectInputError([] { Make("Saturation", "{size: 2, lower: [0, 0, 0], upper: 1}"); }, {"spec.yaml:7", "'lower'", "list of 2"});
+  ExpectInputError([] { Make("MovingAverage", "{period: 0.002, window: 0}"); },
+                   {"spec.yaml:7", "'window'"});
+  ExpectInputError([] { Make("MovingAverage", "{period: 0.002, window: 2.5}"); },
+                   {"spec.yaml:7", "'window'", "integer"});
+  ExpectInputError([] { Make("Saturation", "{lower: 1, upper: 0}"); },
+                   {"spec.yaml:7", "'lower'", "'upper'"});
+  ExpectInputError([] { Make("Saturation", "{size: 2, lower: [0, 0, 0], upper: 1}"); },
+                   {"spec.yaml:7", "'lower'", "list of 2"});
   ExpectInputError([] { Make("GaussianNoise", "{stddev: -1}"); }, {"spec.yaml:7", "'stddev'"});
   ExpectInputError([] { Make("Gain", "{k: 1, period: -0.1}"); }, {"spec.yaml:7", "'period'"});
   ExpectInputError([] { Make("Adder", "{num_inputs: 0}"); }, {"spec.yaml:7", "'num_inputs'"});
   ExpectInputError([] { Make("Adder", "{signs: [1, 2]}"); }, {"spec.yaml:7", "'signs'"});
-  ExpectInputError([] { Make("Adder", "{num_inputs: 3, signs: [1, -1]}"); }, {"spec.yaml:7", "'signs'"});
+  ExpectInputError([] { Make("Adder", "{num_inputs: 3, signs: [1, -1]}"); },
+                   {"spec.yaml:7", "'signs'"});
   for (const char* seed : {"-1", "1.5", "abc", "18446744073709551616"}) {
     ExpectInputError([&] { Make("GaussianNoise", std::string("{stddev: 1, seed: ") + seed + "}"); },
                      {"spec.yaml:7", "'seed'"});
@@ -152,7 +158,8 @@ connections:
   sim.AdvanceTo(2.0);
   const int maf = diagram->FindLeaf("maf");
   ASSERT_GE(maf, 0);
-  const auto& y = sim.context().Get(diagram->schedule().leaves[maf].system->GetOutput<Eigen::Vector3d>("y"));
+  const auto& y =
+      sim.context().Get(diagram->schedule().leaves[maf].system->GetOutput<Eigen::Vector3d>("y"));
   EXPECT_NEAR(y[0], 0.5, 1e-12);  // a window of one 2.5 Hz cycle averages the sine away
   EXPECT_NEAR(y[2], 0.5, 1e-12);
 }

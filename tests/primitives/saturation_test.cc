@@ -32,8 +32,10 @@ TEST(Saturation, ScalarLimits) {
 TEST(Saturation, RejectsBadParameters) {
   test::ExpectInputError([] { Saturation<3>("sat", V3(0, 2, 0), V3(1, 1, 1)); },
                          {"Saturation<3> 'sat'", "'lower'", "'upper'", "component 1"});
-  test::ExpectInputError([] { Saturation<3>("sat", V3(0, NAN, 0), V3(1, 1, 1)); }, {"'sat'", "'lower'"});
-  test::ExpectInputError([] { Saturation<3>("sat", V3(0, 0, 0), V3(1, 1, NAN)); }, {"'sat'", "'upper'"});
+  test::ExpectInputError([] { Saturation<3>("sat", V3(0, NAN, 0), V3(1, 1, 1)); },
+                         {"'sat'", "'lower'"});
+  test::ExpectInputError([] { Saturation<3>("sat", V3(0, 0, 0), V3(1, 1, NAN)); },
+                         {"'sat'", "'upper'"});
   test::ExpectInputError([] { Saturation<1>("sat", 0.0, 1.0, NAN); }, {"'sat'", "'period'"});
 }
 

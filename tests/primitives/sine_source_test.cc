@@ -45,11 +45,17 @@ TEST(SineSource, HeldBetweenItsSamples) {
 }
 
 TEST(SineSource, RejectsBadParameters) {
-  test::ExpectInputError([] { SineSource<2>("s", V2(1, NAN), V2(1, 1)); }, {"SineSource<2> 's'", "'amplitude'"});
-  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(-1, 1)); }, {"'s'", "'frequency_hz'", "Hz"});
-  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2(NAN, 0)); }, {"'s'", "'phase_rad'"});
-  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2::Zero(), V2(0, HUGE_VAL)); }, {"'s'", "'offset'"});
-  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2::Zero(), V2::Zero(), -1); }, {"'s'", "'period'"});
+  test::ExpectInputError([] { SineSource<2>("s", V2(1, NAN), V2(1, 1)); },
+                         {"SineSource<2> 's'", "'amplitude'"});
+  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(-1, 1)); },
+                         {"'s'", "'frequency_hz'", "Hz"});
+  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2(NAN, 0)); },
+                         {"'s'", "'phase_rad'"});
+  test::ExpectInputError(
+      [] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2::Zero(), V2(0, HUGE_VAL)); },
+      {"'s'", "'offset'"});
+  test::ExpectInputError([] { SineSource<2>("s", V2(1, 1), V2(1, 1), V2::Zero(), V2::Zero(), -1); },
+                         {"'s'", "'period'"});
 }
 
 }  // namespace

@@ -30,11 +30,14 @@ TEST(SquareSource, PlusThenMinusInEachCycle) {
 }
 
 TEST(SquareSource, RejectsBadParameters) {
-  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 0.0); }, {"SquareSource<2> 'sq'", "'frequency_hz'"});
+  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 0.0); },
+                         {"SquareSource<2> 'sq'", "'frequency_hz'"});
   test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), NAN); }, {"'sq'", "'frequency_hz'"});
   test::ExpectInputError([] { SquareSource<2>("sq", V2(1, NAN), 1.0); }, {"'sq'", "'amplitude'"});
-  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 1.0, HUGE_VAL); }, {"'sq'", "'start_s'"});
-  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 1.0, 0.0, -1.0); }, {"'sq'", "'period'"});
+  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 1.0, HUGE_VAL); },
+                         {"'sq'", "'start_s'"});
+  test::ExpectInputError([] { SquareSource<2>("sq", V2(1, 1), 1.0, 0.0, -1.0); },
+                         {"'sq'", "'period'"});
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ TEST(StepSource, EdgeGivenAsASumOfRoundedTimes) {
 }
 
 TEST(StepSource, RejectsBadParameters) {
-  test::ExpectInputError([] { StepSource<3>("s", V3(1, NAN, 1), 0.0); }, {"StepSource<3> 's'", "'amplitude'"});
+  test::ExpectInputError([] { StepSource<3>("s", V3(1, NAN, 1), 0.0); },
+                         {"StepSource<3> 's'", "'amplitude'"});
   test::ExpectInputError([] { StepSource<3>("s", V3::Ones(), NAN); }, {"'s'", "'start_s'"});
   test::ExpectInputError([] { StepSource<3>("s", V3::Ones(), 0.0, -2.0); }, {"'s'", "'period'"});
 }

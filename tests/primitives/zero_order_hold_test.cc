@@ -49,7 +49,8 @@ TEST(ZeroOrderHold, HasFeedthroughAndItsPeriod) {
 
 TEST(ZeroOrderHold, RejectsBadPeriod) {
   for (double p : {0.0, -0.002, std::nan("")}) {
-    test::ExpectInputError([&] { ZeroOrderHold<1>("zoh", p); }, {"ZeroOrderHold<1> 'zoh'", "'period'"});
+    test::ExpectInputError([&] { ZeroOrderHold<1>("zoh", p); },
+                           {"ZeroOrderHold<1> 'zoh'", "'period'"});
   }
 }
 
