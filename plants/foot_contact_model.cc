@@ -1,0 +1,69 @@
+#include "plants/foot_contact_model.h"
+
+#include <cmath>
+
+namespace braver {
+
+FootContactModel::FootContactModel(const ContactConfig& config, double radius)
+    : config_(config), radius_(radius), k_(4.0 / 3.0 * config.stiffness * std::sqrt(radius)) {}
+
+double FootContactModel::NormalForce(const Eigen::Vector3d& centre,
+                                     const Eigen::Vector3d& point_velocity) const {
+  const double d = radius_ - centre.z();
+  if (d <= 0.0) return 0.0;
+  const double fn = k_ * d * std::sqrt(d) * (1.0 + 1.5 * config_.dissipation * -point_velocity.z());
+  return fn > 0.0 ? fn : 0.0;
+}
+
+FootContact FootContactModel::Calc(const Eigen::Vector3d& centre,
+                                   const Eigen::Vector3d& point_velocity,
+                                   const Eigen::Vector2d& anchor) const {
+  FootContact c;
+  c.point = centre - Eigen::Vector3d(0.0, 0.0, radius_);
+  c.penetration = radius_ - centre.z();
+  const double fn = NormalForce(centre, point_velocity);
+  if (fn <= 0.0) return c;
+  c.active = true;
+  const Eigen::Vector2d e = c.point.head<2>() - anchor;
+  Eigen::Vector2d ft = -config_.tangential_stiffness * e -
+                       config_.tangential_damping * point_velocity.head<2>();
+  const double limit = config_.friction * fn;
+  const double norm = ft.norm();
+  if (norm > limit) {
+    ft *= limit / norm;
+    c.sliding = true;
+  }
+  c.force << ft, fn;
+  return c;
+}
+
+Eigen::Vector2d FootContactModel::UpdateAnchor(const Eigen::Vector3d& centre,
+                                               const Eigen::Vector3d& point_velocity,
+                                               const Eigen::Vector2d& anchor) const {
+  const Eigen::Vector2d p = centre.head<2>();  // the contact point is straight below the centre
+  const double fn = NormalForce(centre, point_velocity);
+  if (fn <= 0.0) return p;
+  const Eigen::Vector2d e = p - anchor;
+  const double stretch = e.norm();
+  const double max_stretch = config_.friction * fn / config_.tangential_stiffness;
+  if (stretch <= max_stretch) return anchor;
+  return p - e * (max_stretch / stretch);
+}
+
+double FootContactModel::PotentialEnergy(const Eigen::Vector3d& centre,
+                                         const Eigen::Vector2d& anchor) const {
+  const double d = radius_ - centre.z();
+  if (d <= 0.0) return 0.0;
+  const double e2 = (centre.head<2>() - anchor).squaredNorm();
+  return 0.4 * k_ * d * d * std::sqrt(d) + 0.5 * config_.tangential_stiffness * e2;
+}
+
+Eigen::Vector3d FootContactModel::Friction(double mu, double normal, const Eigen::Vector3d& slip,
+                                           double transition_velocity) {
+  const double speed = slip.norm();
+  if (speed <= 0.0 || normal <= 0.0) return Eigen::Vector3d::Zero();
+  if (speed < transition_velocity) return -(mu * normal / transition_velocity) * slip;
+  return -(mu * normal / speed) * slip;
+}
+
+}  // namespace braver
