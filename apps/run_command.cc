@@ -6,6 +6,7 @@
 #include "apps/cli.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
+#include "apps/walk_scenario.h"
 #include "diagrams/filter_demo.h"
 #include "systems/framework/input_error.h"
 #include "systems/framework/simulator.h"
@@ -25,6 +26,8 @@ const std::vector<Scenario>& Scenarios() {
   static const std::vector<Scenario> s = {
       {"filter-demo", "sine -> noise -> low-pass (eq. 4) -> moving average (eq. 18): DIR/log.csv, DIR/filters.png",
        FilterDemoScenario},
+      {"walk", "BRAVER walking under the whole-body controller: DIR/log.csv, DIR/summary.json (exit 3 if it fell)",
+       WalkScenario},
   };
   return s;
 }

@@ -3,6 +3,7 @@
 // joints, nv = 12). World frame z up; SI units. Leg/foot index 0 = left, 1 = right.
 #include <Eigen/Core>
 
+#include "plants/plant_ports.h"
 #include "systems/framework/log_traits.h"
 
 namespace braver {
@@ -17,14 +18,7 @@ constexpr int kNumLegs = 2;
 constexpr int kNv = 12;          // generalized velocities: 6 base + 6 joints
 constexpr int kNumJoints = 6;
 
-// The robot state the controller reads (true or estimated): q = [torso position, quaternion
-// w x y z, 6 joints], v = [torso angular velocity (world), torso origin velocity (world), 6
-// joint rates].
-struct RobotState {
-  static constexpr const char* kTypeName = "RobotState";
-  Vector13d q = (Vector13d() << 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0).finished();
-  Vector12d v = Vector12d::Zero();
-};
+// RobotState (q, v) is defined with the plant's ports: plants/plant_ports.h.
 
 // Gait scheduler output, per leg.
 struct GaitState {
@@ -76,7 +70,8 @@ struct ContactPlan {
 struct JointCommand {
   static constexpr const char* kTypeName = "JointCommand";
   Vector6d tau = Vector6d::Zero();   // N m, joints in q order
-  int qp_failures = 0;
+  int qp_failures = 0;               // failed torque-QP solves so far
+  int trunk_qp_failures = 0;         // failed trunk-QP solves so far (from the plan)
 };
 
 struct JointReference {

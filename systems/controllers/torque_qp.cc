@@ -40,6 +40,7 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
   const ContactPlan& plan = ctx.input(plan_);
   const Vector12d& qdd_d = ctx.input(qdd_);
   *out = ctx.state(last_);
+  out->trunk_qp_failures = plan.qp_failures;
   const int mask = (g.stance[0] ? 1 : 0) | (g.stance[1] ? 2 : 0);
   if (mask == 0 || !qdd_d.allFinite() || !plan.forces.allFinite()) {
     ++out->qp_failures;

@@ -19,11 +19,24 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "systems/framework/input_error.h"
 #include "systems/framework/port.h"
 #include "systems/framework/type_name.h"
 
 namespace braver {
+
+// A zero value of a port type: T::Zero() for Eigen matrices (whose default constructor leaves
+// them uninitialised), T{} otherwise.
+template <class T>
+T ZeroValue() {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<T>, T>) {
+    return T::Zero();
+  } else {
+    return T{};
+  }
+}
 
 struct StateInfo {
   std::string name;
@@ -81,7 +94,7 @@ class System {
   InputPort<T> DeclareInput(std::string name, std::string unit = "",
                             std::optional<T> default_value = std::nullopt) {
     InputPortInfo info;
-    FillPort<T>(&info, std::move(name), std::move(unit), default_value.value_or(T{}));
+    FillPort<T>(&info, std::move(name), std::move(unit), default_value ? *default_value : ZeroValue<T>());
     info.has_default = default_value.has_value();
     inputs_.push_back(std::move(info));
     return {this, num_inputs() - 1};
@@ -91,7 +104,7 @@ class System {
   template <class T, class S>
   OutputPort<T> DeclareOutput(std::string name, std::string unit,
                               void (S::*calc)(const Context&, T*) const,
-                              std::vector<int> feedthrough, T prototype = T{}) {
+                              std::vector<int> feedthrough, T prototype = ZeroValue<T>()) {
     OutputPortInfo info;
     FillPort<T>(&info, std::move(name), std::move(unit), std::move(prototype));
     const S* self = static_cast<const S*>(this);

@@ -1,0 +1,27 @@
+#pragma once
+// RunWalk: builds the walking loop, runs it with the fall detector (torso origin below
+// min_height or |roll|, |pitch| above max_tilt), and summarizes it. Used by the apps and the
+// closed-loop tests.
+#include <string>
+
+#include "diagrams/walk_loop.h"
+#include "diagrams/walk_summary.h"
+#include "systems/framework/simulator.h"
+
+namespace braver {
+
+struct FallLimits {
+  double min_height = 0.20;  // m, torso origin
+  double max_tilt = 0.8;     // rad, |roll| or |pitch|
+};
+
+struct WalkResult {
+  WalkLoop loop;
+  std::unique_ptr<Simulator> sim;
+  WalkSummary summary;
+  const Context& log_context() const { return sim->context().Of(*loop.log); }
+};
+
+WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {});
+
+}  // namespace braver

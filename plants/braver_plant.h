@@ -1,0 +1,74 @@
+#pragma once
+// BraverPlant: the simulated robot as a block (SimbodyPlant in the Context: each Context has
+// its own simulation). A sampled block of period T (2 ms): at each sample its outputs give the
+// true state at that instant; its Update integrates [t, t + T] with the inputs of that instant
+// held (internal steps of PlantConfig::integrator.max_step, 0.5 ms). Its outputs read only its
+// state (no feedthrough), so a controller fed by them and feeding it closes the loop without an
+// algebraic loop.
+//
+// Ports:
+//   inputs  tau              Vector<6>   joint torques (N m, q order; clamped to the URDF limits), default 0
+//           wrench           Vector<6>   external wrench at the torso CoM [force N; torque N m], world, default 0
+//   outputs state            RobotState  q (13), v (12) (project convention)
+//           torso            TorsoMotion pose, angular velocity, accelerations (for the IMU)
+//           contact          ContactTruth true ground force per foot (world) and contact flags
+//           external_wrench  Vector<6>   true external wrench at the whole-robot CoM (world)
+//           plant_state      PlantStateView everything else (props, CoM, energies via the plant)
+#include <memory>
+#include <string>
+
+#include "plants/plant_config.h"
+#include "plants/plant_ports.h"
+#include "plants/simbody_plant.h"
+#include "systems/framework/context.h"
+#include "systems/framework/system.h"
+
+namespace braver {
+
+class BraverPlant final : public System {
+ public:
+  BraverPlant(std::string name, const PlantConfig& config, double period_s = 2e-3);
+  std::string kind() const override { return "BraverPlant"; }
+  const PlantConfig& config() const { return config_; }
+  const UrdfModel& model() const { return prototype_->model(); }
+
+  InputPort<Eigen::Matrix<double, 6, 1>> tau() const { return tau_; }
+  InputPort<Eigen::Matrix<double, 6, 1>> wrench() const { return wrench_; }
+  OutputPort<RobotState> state() const { return state_; }
+  OutputPort<TorsoMotion> torso() const { return torso_; }
+  OutputPort<ContactTruth> contact() const { return contact_; }
+  OutputPort<Eigen::Matrix<double, 6, 1>> external_wrench() const { return external_wrench_; }
+  OutputPort<PlantStateView> plant_state() const { return plant_state_; }
+
+  void Initialize(Context& ctx) const override;
+  void Update(Context& ctx) const override;
+  // The simulation inside a Context (for tests and energy checks).
+  const SimbodyPlant& plant(const Context& ctx) const { return *ctx.state(sim_).plant; }
+
+ protected:
+  struct Sim {
+    std::unique_ptr<SimbodyPlant> plant;
+    Eigen::VectorXd tau;  // preallocated (6)
+  };
+  StateIndex<Sim> sim_;
+
+ private:
+  void CalcState(const Context& ctx, RobotState* out) const;
+  void CalcTorso(const Context& ctx, TorsoMotion* out) const;
+  void CalcContact(const Context& ctx, ContactTruth* out) const;
+  void CalcWrench(const Context& ctx, Eigen::Matrix<double, 6, 1>* out) const;
+  void CalcView(const Context& ctx, PlantStateView* out) const;
+
+  PlantConfig config_;
+  double period_;
+  std::unique_ptr<SimbodyPlant> prototype_;  // for the model, limits and the initial state
+  Eigen::VectorXd q0_, v0_;
+  InputPort<Eigen::Matrix<double, 6, 1>> tau_, wrench_;
+  OutputPort<RobotState> state_;
+  OutputPort<TorsoMotion> torso_;
+  OutputPort<ContactTruth> contact_;
+  OutputPort<Eigen::Matrix<double, 6, 1>> external_wrench_;
+  OutputPort<PlantStateView> plant_state_;
+};
+
+}  // namespace braver
