@@ -5,8 +5,9 @@ braver_library(braver_plants braver_framework SimTKsimbody SimTKmath SimTKcommon
                mujoco::mujoco)
 get_target_property(_type braver_plants TYPE)
 if(NOT _type STREQUAL "INTERFACE_LIBRARY")
-  target_compile_options(braver_plants PRIVATE -UNDEBUG -Wno-deprecated-declarations)
-  # Simbody 3.7's headers do not compile as C++20 (ambiguous reversed operator== candidates);
-  # this folder's sources are C++17. Its public headers are plain C++17/20 with Eigen only.
-  set_target_properties(braver_plants PROPERTIES CXX_STANDARD 17)
+  target_compile_options(braver_plants PRIVATE -UNDEBUG)
 endif()
+# Simbody 3.7's headers do not compile as C++20 (ambiguous reversed operator== candidates), so
+# the sources that include them are C++17. The headers of this folder are C++17/20 clean.
+set_property(SOURCE simbody_builder.cc simbody_plant.cc APPEND PROPERTY COMPILE_OPTIONS
+             -std=c++17 -Wno-deprecated-declarations)
