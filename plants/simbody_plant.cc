@@ -461,9 +461,7 @@ struct SimbodyPlant::Impl {
     for (int i = 0; i < nu; ++i) ku[i] = udot[i];
     SimTK::Vector& u = s.updU();
     for (int i = 0; i < nu; ++i) u[i] += h * ku[i];
-    w.system.realize(s, Stage::Velocity);
-    const SimTK::Vector& qdot = s.getQDot();
-    for (int i = 0; i < nq; ++i) kq[i] = qdot[i];
+    w.matter.multiplyByN(s, false, u, kq);  // q_dot = N(q) u_new (Position stage still valid)
     SimTK::Vector& q = s.updQ();
     for (int i = 0; i < nq; ++i) q[i] += h * kq[i];
     s.setTime(s.getTime() + h);
