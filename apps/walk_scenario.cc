@@ -6,6 +6,7 @@
 #include "apps/cli.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
+#include "diagrams/controller_config_file.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
 #include "systems/framework/input_error.h"
@@ -16,7 +17,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
                "whole-body controller (true state, no disturbance compensation yet).", "run walk");
   WalkOptions o;
-  std::string out = "out/walk", urdf;
+  std::string out = "out/walk", urdf, config;
   std::vector<std::string> disturbances, loads;
   unsigned long seed = 1;
   bool plot = false;
@@ -30,10 +31,12 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--urdf", urdf, "robot model (default: plants/models/braver.urdf)");
   app.add_option("--seed", seed, "seed of every random source (sensor noise)")->capture_default_str();
   app.add_flag("--plot", plot, "also write PNG plots");
+  app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
   if (!urdf.empty()) o.plant.urdf_path = urdf;
+  if (!config.empty()) LoadControllerConfig(config, &o.controller);
   PrepareOutputFolder(out);
   WalkResult r = RunWalk(o);
   const std::string log = out + "/log.csv";

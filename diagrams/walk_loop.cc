@@ -18,6 +18,12 @@
 
 namespace braver {
 
+Eigen::VectorXd NominalStance() {
+  Eigen::VectorXd q(6);
+  q << 0.0, -0.7, 1.3, 0.0, -0.7, 1.3;  // abad, hip, knee per leg (shared/braver.md)
+  return q;
+}
+
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& c,
                                                 const std::string& qp_solver) {
   TorqueQp::SolverFactory solver;
@@ -76,9 +82,17 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   const double T = o.controller.period_s;
   DiagramBuilder b("walk");
   b.SetBaseStep(0.5e-3);
-  auto& plant = b.Add<BraverPlant>("plant", o.plant, T);
+  PlantConfig pc = o.plant;
+  if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = NominalStance();
+  auto& plant = b.Add<BraverPlant>("plant", pc, T);
   loop.model = std::make_unique<RobotModel>(plant.model());
-  auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
+  ControllerConfig cc = o.controller;
+  if (cc.trunk.com_height <= 0.0) {  // auto: the CoM height of the initial standing pose
+    const PlantState& s0 = plant.initial_state();
+    loop.model->Update(s0.q, s0.v);
+    cc.trunk.com_height = loop.model->com_position().z();
+  }
+  auto& controller = b.Add(BuildWalkingController(*loop.model, cc, o.qp_solver));
   auto& command = b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, 0.0), T);
   auto& disturbance = b.Add<DisturbanceSource>("disturbance", o.disturbances, T);
   auto& telemetry = b.Add<WalkTelemetry>("telemetry", T);
@@ -91,6 +105,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(disturbance.wrench(), plant.wrench());
   b.Connect(plant.state(), telemetry.state());
   b.Connect(plant.contact(), telemetry.contact());
+  b.Connect(plant.plant_state(), telemetry.plant_state());
   b.Connect(controller.GetOutput<BodyReference>("body"), telemetry.body());
   b.Connect(controller.GetOutput<GaitState>("gait"), telemetry.gait());
 
@@ -114,6 +129,8 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(telemetry.grf(), log.AddChannel<V6>("grf", {"grf_left_x", "grf_left_y", "grf_left_z", "grf_right_x", "grf_right_y", "grf_right_z"},
                                                 {"N", "N", "N", "N", "N", "N"}));
   b.Connect(controller.GetOutput<V6>("tau"), log.AddChannel<V6>("tau", tau_cols, nm));
+  b.Connect(telemetry.feet(), log.AddChannel<V6>("feet", {"foot_left_x", "foot_left_y", "foot_left_z", "foot_right_x", "foot_right_y", "foot_right_z"},
+                                                  {"m", "m", "m", "m", "m", "m"}));
   b.Connect(telemetry.com_des(), log.AddChannel<Eigen::Vector3d>("com_des", {"com_des_x", "com_des_y", "com_des_z"}, {"m", "m", "m"}));
   b.Connect(telemetry.gait_flags(), log.AddChannel<Eigen::Vector4d>("gait", {"phase_left", "phase_right", "contact_left", "contact_right"}));
   b.Connect(disturbance.wrench(), log.AddChannel<V6>("disturbance", {"dist_fx", "dist_fy", "dist_fz", "dist_tx", "dist_ty", "dist_tz"},

@@ -45,6 +45,9 @@ struct WalkLoop {
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& config,
                                                 const std::string& qp_solver);
 
+// BRAVER's nominal stance (hip -0.7 rad, knee 1.3 rad, abad 0), the default initial pose.
+Eigen::VectorXd NominalStance();
+
 WalkLoop BuildWalkLoop(const WalkOptions& options);
 
 }  // namespace braver

@@ -18,6 +18,8 @@ WalkTelemetry::WalkTelemetry(std::string name, double period_s) : System(std::mo
   contact_ = DeclareInput<ContactTruth>("contact");
   body_ = DeclareInput<BodyReference>("body");
   gait_ = DeclareInput<GaitState>("gait");
+  plant_state_ = DeclareInput<PlantStateView>("plant_state");
+  feet_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("feet", "m", &WalkTelemetry::CalcFeet, {plant_state_.index});
   base_ = DeclareOutput<Eigen::Matrix<double, 9, 1>>("base", "m, rad, m/s", &WalkTelemetry::CalcBase, {state_.index});
   joints_ = DeclareOutput<Eigen::Matrix<double, 12, 1>>("joints", "rad, rad/s", &WalkTelemetry::CalcJoints, {state_.index});
   grf_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("grf", "N", &WalkTelemetry::CalcGrf, {contact_.index});
@@ -43,4 +45,12 @@ void WalkTelemetry::CalcGait(const Context& c, Eigen::Vector4d* out) const {
   *out << g.phase[0], g.phase[1], g.stance[0] ? 1.0 : 0.0, g.stance[1] ? 1.0 : 0.0;
 }
 
+}  // namespace braver
+
+namespace braver {
+void WalkTelemetry::CalcFeet(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
+  const PlantState& p = *c.input(plant_state_).state;
+  out->head<3>() = p.contact_points[0];
+  out->tail<3>() = p.contact_points[1];
+}
 }  // namespace braver

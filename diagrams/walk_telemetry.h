@@ -5,6 +5,7 @@
 //   joints  Vector<12>  q_<joint> (rad), qd_<joint> (rad/s)
 //   grf     Vector<6>   grf_left_x y z, grf_right_x y z (N, world, true contact forces)
 //   com_des Vector<3>   com_des_x y z (m)
+//   feet    Vector<6>   foot_left_x y z, foot_right_x y z (m, world, lowest point of each foot sphere)
 //   gait_flags Vector<4>   phase_left, phase_right ([0, 1)), contact_left, contact_right (planned, 0/1)
 #include <string>
 
@@ -25,6 +26,8 @@ class WalkTelemetry final : public System {
   InputPort<ContactTruth> contact() const { return contact_; }
   InputPort<BodyReference> body() const { return body_; }
   InputPort<GaitState> gait() const { return gait_; }
+  InputPort<PlantStateView> plant_state() const { return plant_state_; }
+  OutputPort<Eigen::Matrix<double, 6, 1>> feet() const { return feet_; }
   OutputPort<Eigen::Matrix<double, 9, 1>> base() const { return base_; }
   OutputPort<Eigen::Matrix<double, 12, 1>> joints() const { return joints_; }
   OutputPort<Eigen::Matrix<double, 6, 1>> grf() const { return grf_; }
@@ -37,6 +40,9 @@ class WalkTelemetry final : public System {
   void CalcGrf(const Context& c, Eigen::Matrix<double, 6, 1>* out) const { *out = c.input(contact_).forces; }
   void CalcComDes(const Context& c, Eigen::Vector3d* out) const { *out = c.input(body_).com; }
   void CalcGait(const Context& c, Eigen::Vector4d* out) const;
+  void CalcFeet(const Context& c, Eigen::Matrix<double, 6, 1>* out) const;
+  InputPort<PlantStateView> plant_state_;
+  OutputPort<Eigen::Matrix<double, 6, 1>> feet_;
 
   InputPort<RobotState> state_;
   InputPort<ContactTruth> contact_;

@@ -31,6 +31,8 @@ class BraverPlant final : public System {
   std::string kind() const override { return "BraverPlant"; }
   const PlantConfig& config() const { return config_; }
   const UrdfModel& model() const { return prototype_->model(); }
+  // The state every run starts from (the plant's configured initial pose at rest).
+  const PlantState& initial_state() const { return prototype_->state(); }
 
   InputPort<Eigen::Matrix<double, 6, 1>> tau() const { return tau_; }
   InputPort<Eigen::Matrix<double, 6, 1>> wrench() const { return wrench_; }

@@ -29,8 +29,8 @@ double RampedFzMax(double progress, double ramp, double fz_min, double fz_max) {
 
 TrunkPlanner::TrunkPlanner(std::string name, const TrunkPlannerConfig& c, double period_s)
     : System(std::move(name)), config_(c), period_(period_s) {
-  if (!(c.mu > 0.0) || !(c.fz_max > c.fz_min) || !(c.fz_min >= 0.0) || !(c.q2 > 0.0) || !(c.com_height > 0.0)) {
-    throw InputError("trunk planner: need mu > 0, 0 <= fz_min < fz_max, q2 > 0, com_height > 0");
+  if (!(c.mu > 0.0) || !(c.fz_max > c.fz_min) || !(c.fz_min >= 0.0) || !(c.q2 > 0.0)) {
+    throw InputError("trunk planner: need mu > 0, 0 <= fz_min < fz_max, q2 > 0");
   }
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");

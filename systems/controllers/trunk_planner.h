@@ -32,12 +32,14 @@
 namespace braver {
 
 struct TrunkPlannerConfig {
-  double com_height = 0.40;                               // z0, m
+  double com_height = -1.0;                               // z0, m; <= 0: the initial CoM height
   Eigen::Vector3d kp_com{0.0, 0.0, 300.0};                // 1/s^2
   Eigen::Vector3d kd_com{4.0, 4.0, 30.0};                 // 1/s
   Eigen::Vector3d kp_rot{250.0, 250.0, 60.0};             // 1/s^2 (roll, pitch, yaw)
   Eigen::Vector3d kd_rot{25.0, 25.0, 12.0};               // 1/s
-  Vector6d q1 = (Vector6d() << 1.0, 1.0, 20.0, 20.0, 20.0, 2.0).finished();  // wrench weights
+  // Wrench weights [fx fy fz tx ty tz]: the linear force first (a point-foot biped keeps its torso
+  // level through the whole-body planner's internal motion, not through the CoM torque).
+  Vector6d q1 = (Vector6d() << 5.0, 5.0, 50.0, 0.5, 0.5, 0.1).finished();
   double q2 = 1e-4;                                        // force regularization weight
   double mu = 0.6;                                         // friction used by the plan (< ground 0.8)
   double fz_min = 2.0;                                     // N

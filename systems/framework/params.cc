@@ -15,13 +15,16 @@ void Params::Fail(const std::string& key, const std::string& message) const {
 
 YAML::Node Params::Find(const std::string& key) const {
   used_.insert(key);
-  if (!node_ || !node_.IsMap()) return YAML::Node();
-  return node_[key];
+  if (!node_ || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& map = node_;  // const access: no insertion of missing keys
+  return map[key];
 }
 
 bool Params::Has(const std::string& key) const {
   used_.insert(key);
-  return node_ && node_.IsMap() && node_[key];
+  if (!node_ || !node_.IsMap()) return false;
+  const YAML::Node& map = node_;
+  return static_cast<bool>(map[key]);
 }
 
 static double ToDouble(const Params& p, const std::string& key, const YAML::Node& n) {
