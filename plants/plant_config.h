@@ -86,6 +86,14 @@ struct BoxConfig {
   Eigen::Vector3d size{0.12, 0.12, 0.12};  // m, edge lengths (solid box inertia)
 };
 
+// braver.md's nominal stance in BRAVER's joint order and sign conventions (rad): abad 0,
+// hip -0.7, knee +1.3 on both legs. For PlantConfig::initial_joint_positions with braver.urdf.
+inline Eigen::VectorXd BraverNominalStance() {
+  Eigen::VectorXd q(6);
+  q << 0.0, -0.7, 1.3, 0.0, -0.7, 1.3;
+  return q;
+}
+
 struct PlantConfig {
   std::string urdf_path;    // empty: plants/models/braver.urdf
   bool gravity = true;

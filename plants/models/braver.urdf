@@ -33,7 +33,9 @@
 <robot name="braver">
 
   <!-- Torso: inertia and CoM [ref]; mass [ass] (total 8.6 kg [pub]).
-       Shape for visuals only [ass]: a 0.20 x 0.14 x 0.13 m box from z = 0 to z = 0.13.
+       Shape [ass]: a 0.20 x 0.14 x 0.13 m box from z = 0 to z = 0.13 (visual only). The plant's
+       props use it (plants/plant_config.h): the cart's rope is tied at the back face
+       (-0.10, 0, 0.0635), the box sits on the top face (its centre at z = 0.19).
        No collision geometry: only the feet touch the ground in this model. -->
   <link name="torso">
     <inertial>

@@ -109,7 +109,7 @@ TEST_P(RobotModelVsMujoco, AgreesAtRandomStates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, RobotModelVsMujoco,
-                         ::testing::Values("braver.urdf", "test_biped.urdf"));
+                         ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf"));
 
 TEST(RobotModelTest, UpdateDoesNotAllocate) {
   RobotModel model(UrdfModel::BraverUrdfPath());

@@ -47,7 +47,8 @@ TEST_P(BuilderTest, EnergiesMatchRobotModel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, BuilderTest, ::testing::Values("braver.urdf", "test_biped.urdf"));
+INSTANTIATE_TEST_SUITE_P(Models, BuilderTest,
+                         ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf"));
 
 TEST(SimbodyBuilderTest, BoxMassIsAddedToTheTorso) {
   PlantConfig config = Bare();

@@ -76,7 +76,8 @@ void FlyingState(const SimbodyPlant& plant, int seed, Eigen::VectorXd* q, Eigen:
   q->segment<4>(3) = quat.normalized();
   for (int i = 0; i < nj; ++i) {
     const UrdfJoint& j = plant.model().joint(i);
-    (*q)[7 + i] = 0.5 * (j.lower + j.upper) + 0.2 * n(gen);
+    const double middle = std::isfinite(j.lower + j.upper) ? 0.5 * (j.lower + j.upper) : 0.0;
+    (*q)[7 + i] = middle + 0.2 * n(gen);
     (*v)[6 + i] = n(gen);
   }
   for (int i = 0; i < 6; ++i) (*v)[i] = 0.5 * n(gen);
@@ -105,7 +106,8 @@ TEST_P(EnergyTest, ConservedInFlightWithoutContactDampingOrTorque) {
   EXPECT_LT(worst, 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, EnergyTest, ::testing::Values("braver.urdf", "test_biped.urdf"));
+INSTANTIATE_TEST_SUITE_P(Models, EnergyTest,
+                         ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf"));
 
 TEST(SimbodyPlantTest, DefaultIntegratorKeepsEnergyErrorSmall) {
   PlantConfig config;
@@ -258,7 +260,7 @@ TEST_P(AccelerationTest, TorsoAccelerationsMatchRobotModel) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, AccelerationTest,
-                         ::testing::Values("braver.urdf", "test_biped.urdf"));
+                         ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf"));
 
 TEST(SimbodyPlantTest, TorquesAreClampedToEffortLimits) {
   SimbodyPlant plant;
@@ -359,6 +361,38 @@ TEST(SimbodyPlantTest, RopePullsOnlyWhenStretched) {
     EXPECT_GE(o.rope_tension, 0.0);
   }
   EXPECT_TRUE(was_slack);  // the frictionless cart rolled towards the robot
+}
+
+TEST(SimbodyPlantTest, RopeDragsTheCartAndMomentumIsShared) {
+  // In space: a constant push on the robot; the rope tightens and drags the cart along. The
+  // momentum of robot plus cart grows by the push's impulse; the rope is internal to that pair.
+  PlantConfig config;
+  config.gravity = false;
+  config.contact.enabled = false;
+  config.cart.enabled = true;
+  config.initial_joint_positions = Stance();
+  config.initial_torso_height = 0.5;
+  config.cart.friction = 0.0;  // no weight here, and no ground force on the cart but its support
+  config.integrator.kind = PlantIntegrator::kRungeKuttaMerson;
+  config.integrator.accuracy = 1e-9;
+  SimbodyPlant plant(config);
+  RobotModel model(plant.model(), 0.0);
+  const Eigen::Vector3d push(30.0, 0.0, 0.0);
+  plant.SetExternalWrench(push, Eigen::Vector3d::Zero());
+  double max_tension = 0.0;
+  for (int k = 1; k <= 750; ++k) {
+    plant.AdvanceTo(k * kTick);
+    max_tension = std::max(max_tension, plant.state().rope_tension);
+  }
+  const PlantState& s = plant.state();
+  EXPECT_GT(max_tension, 1.0);
+  EXPECT_GT(s.cart_velocity.x(), 0.5);
+  model.Update(s.q, s.v);
+  const Eigen::Vector3d momentum =
+      model.centroidal_momentum().tail<3>() + config.cart.mass * s.cart_velocity;
+  EXPECT_NEAR(momentum.x(), push.x() * 1.5, 1e-6 * push.x() * 1.5);
+  EXPECT_NEAR(momentum.y(), 0.0, 1e-9);
+  // The cart has no vertical freedom: its vertical rope force goes into the ground.
 }
 
 TEST(SimbodyPlantTest, BoxAddsItsWeightDuringItsWindowOnly) {
