@@ -48,7 +48,7 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
 
   Params f = Section(root, "foot_placement", source);
   auto& fp = c->foot_placement;
-  for (auto [k, v] : {std::pair{"k_v", &fp.k_v}, {"lateral_offset", &fp.lateral_offset}, {"min_width", &fp.min_width},
+  for (auto [k, v] : {std::pair{"k_v", &fp.k_v}, {"k_i", &fp.k_i}, {"max_integral", &fp.max_integral}, {"lateral_offset", &fp.lateral_offset}, {"min_width", &fp.min_width},
                       {"max_width", &fp.max_width}, {"max_step", &fp.max_step}, {"freeze_after", &fp.freeze_after},
                       {"foot_radius", &fp.foot_radius}, {"touchdown_z", &fp.touchdown_z}}) {
     Num(f, k, v);

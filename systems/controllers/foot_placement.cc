@@ -6,7 +6,7 @@
 namespace braver {
 
 FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, double period_s)
-    : System(std::move(name)), config_(c) {
+    : System(std::move(name)), config_(c), period_(period_s) {
   if (!(c.max_width > c.min_width && c.min_width >= 0.0)) {
     throw InputError("foot placement: need 0 <= min_width < max_width, got " + std::to_string(c.min_width) + ", " +
                      std::to_string(c.max_width));
@@ -43,7 +43,7 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
     const double t_rem = (1.0 - g.swing_progress[i]) * g.swing_duration;
     const Eigen::Vector2d c_td = c.head<2>() + cd.head<2>() * t_rem;
     const Eigen::Vector2d v = cd.head<2>();
-    Eigen::Vector2d step = v * (0.5 * g.stance_duration) + config_.k_v * (v - vd.head<2>());
+    Eigen::Vector2d step = v * (0.5 * g.stance_duration) + config_.k_v * (v - vd.head<2>()) + config_.k_i * mem.integral;
     // Heading-frame clamps: forward/back length, lateral offset outward of the CoM.
     double fwd = std::clamp(step.dot(heading), -config_.max_step, config_.max_step);
     const double side = i == 0 ? 1.0 : -1.0;
@@ -60,6 +60,10 @@ void FootPlacement::Update(Context& ctx) const {
   const GaitState& g = ctx.input(gait_);
   for (int i = 0; i < kNumLegs; ++i) mem.was_stance[i] = g.stance[i];
   mem.initialized = true;
+  if (g.walking) {
+    const Eigen::Vector2d err = ctx.input(model_).model->com_velocity().head<2>() - ctx.input(command_).head<2>();
+    mem.integral = (mem.integral + err * period_).cwiseMax(-config_.max_integral).cwiseMin(config_.max_integral);
+  }
 }
 
 }  // namespace braver

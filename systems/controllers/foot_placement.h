@@ -2,7 +2,9 @@
 // FootPlacement: where each swing foot touches down (the paper's "foot point correction"), a
 // Raibert-style velocity feedback with a capture-point gain, in the ground plane:
 //   c_td  = c + c_dot t_rem                     (CoM predicted at touch-down, t_rem = swing time left)
-//   p_td  = c_td + c_dot T_st / 2 + k_v (c_dot - v_d) + R_yaw [0, +-w, 0]'
+//   p_td  = c_td + c_dot T_st / 2 + k_v (c_dot - v_d) + k_i e_i + R_yaw [0, +-w, 0]'
+//   e_i   = integral of (c_dot - v_d) dt, clamped to |e_i| <= max_integral (removes the steady
+//           speed error that swing-tracking lag and model errors leave)
 // with T_st the stance duration, v_d the commanded velocity (world), w the lateral offset of
 // the feet from the CoM (left +, right -) and R_yaw the torso's heading. For the linear
 // inverted pendulum of height z0 the capture point is xi = c + c_dot / omega0 (omega0 =
@@ -28,6 +30,8 @@ namespace braver {
 
 struct FootPlacementConfig {
   double k_v = 0.08;            // s, velocity-error gain
+  double k_i = 0.25;            // 1/s, gain on the integrated velocity error
+  double max_integral = 0.3;    // m, clamp of the integrated velocity error
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)
   double max_width = 0.30;      // m
@@ -52,10 +56,12 @@ class FootPlacement final : public System {
     FootTargets targets;
     bool was_stance[kNumLegs] = {true, true};
     bool initialized = false;
+    Eigen::Vector2d integral = Eigen::Vector2d::Zero();  // m, integral of (c_dot - v_d)
   };
   void CalcTargets(const Context& ctx, FootTargets* out) const;
 
   FootPlacementConfig config_;
+  double period_;
   InputPort<ModelView> model_;
   InputPort<GaitState> gait_;
   InputPort<Eigen::Vector3d> command_;
