@@ -110,4 +110,7 @@ struct PlantConfig {
   double initial_torso_height = -1.0;
 };
 
+// Checks the ranges of every field that is in use (InputError naming the field otherwise).
+void ValidatePlantConfig(const PlantConfig& config);
+
 }  // namespace braver
