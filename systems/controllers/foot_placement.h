@@ -29,9 +29,9 @@
 namespace braver {
 
 struct FootPlacementConfig {
-  double k_v = 0.08;            // s, velocity-error gain
-  double k_i = 0.25;            // 1/s, gain on the integrated velocity error
-  double max_integral = 0.3;    // m, clamp of the integrated velocity error
+  double k_v = 0.12;            // s, velocity-error gain
+  double k_i = 0.15;            // 1/s, gain on the integrated velocity error
+  double max_integral = 0.4;    // m, clamp of the integrated velocity error
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)
   double max_width = 0.30;      // m

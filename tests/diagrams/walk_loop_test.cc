@@ -1,0 +1,101 @@
+// Closed-loop acceptance of the walking controller (issue 4), true state, no compensation.
+#include "diagrams/walk_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "diagrams/push_recovery.h"
+#include "diagrams/walk_run.h"
+
+namespace braver {
+namespace {
+
+WalkOptions Options(double speed, double duration) {
+  WalkOptions o;
+  o.speed = speed;
+  o.duration_s = duration;
+  return o;
+}
+
+TEST(WalkLoop, WalksAtFiveCentimetresPerSecondForThirtySeconds) {
+  const WalkResult r = RunWalk(Options(0.05, 30.0));
+  const WalkSummary& s = r.summary;
+  EXPECT_FALSE(s.fell) << s.reason;
+  EXPECT_NEAR(s.mean_speed_x, 0.05, 0.02);
+  EXPECT_LE(s.height_max - s.height_initial, 0.03);
+  EXPECT_LE(s.height_initial - s.height_min, 0.03);
+  EXPECT_LE(s.max_abs_roll, 0.15);
+  EXPECT_LE(s.max_abs_pitch, 0.15);
+  EXPECT_LE(s.yaw_drift_rad, 0.3);
+  EXPECT_EQ(s.qp_failures, 0);
+}
+
+TEST(WalkLoop, SteppingInPlaceDriftsLittle) {
+  const WalkResult r = RunWalk(Options(0.0, 30.0));
+  EXPECT_FALSE(r.summary.fell) << r.summary.reason;
+  EXPECT_LE(r.summary.drift_x_m, 0.25);
+  EXPECT_LE(r.summary.lateral_drift_m, 0.25);
+}
+
+TEST(WalkLoop, WalksAtThirtyCentimetresPerSecond) {
+  const WalkResult r = RunWalk(Options(0.3, 20.0));
+  EXPECT_FALSE(r.summary.fell) << r.summary.reason;
+  EXPECT_NEAR(r.summary.mean_speed_x, 0.3, 0.05);
+}
+
+TEST(WalkLoop, ConstantLateralForceOfTenNewtons) {
+  WalkOptions o = Options(0.05, 20.0);
+  o.disturbances = DisturbanceSpec::ParseAll({"force:y:step:amp=10"});
+  const WalkResult r = RunWalk(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.reason;
+}
+
+// A forward push of 75 N for 0.1 s (0.87 m/s of impulse on 8.6 kg): the paper's hardware
+// result is recovery within 1.8 s. Lateral pushes are recovered only up to about 40 N for
+// 0.1 s (0.47 m/s; 0.66 m/s peak change measured) within 1.8 s: larger ones are survived or not
+// depending on the gait phase they hit (the swing leg may be the wrong one), see issue notes.
+struct PushCase {
+  char axis;
+  double amp;
+  double min_peak_dv;
+};
+
+class Push : public ::testing::TestWithParam<PushCase> {};
+
+TEST_P(Push, RecoversWithinTheHardwareTime) {
+  const auto [axis, amp, min_peak] = GetParam();
+  WalkOptions o = Options(0.05, 10.0);
+  o.disturbances = DisturbanceSpec::ParseAll({std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) + ":start=5:duration=0.1"});
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, 5.0, 0.1, axis == 'x' ? 0.05 : 0.0);
+  RecordProperty("peak_dv", std::to_string(p.peak_dv));
+  RecordProperty("recovery_s", std::to_string(p.recovery_s));
+  std::printf("push %c %.0f N: peak dv %.3f m/s, recovered after %.3f s\n", axis, amp, p.peak_dv, p.recovery_s);
+  EXPECT_GE(p.peak_dv, min_peak);
+  EXPECT_GE(p.recovery_s, 0.0);
+  EXPECT_LE(p.recovery_s, 1.8);
+}
+
+INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 40.0, 0.5}));
+
+TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
+  WalkOptions o = Options(0.05, 3.0);
+  const WalkResult dense = RunWalk(o);
+  o.qp_solver = "ipopt";
+  const WalkResult ipopt = RunWalk(o);
+  ASSERT_FALSE(ipopt.summary.fell) << ipopt.summary.reason;
+  // Same torques up to the solvers' tolerances, compared over the first second (before the two
+  // closed loops' tiny differences grow through the gait).
+  const auto& log = *dense.loop.log;
+  double max_diff = 0.0;
+  for (const auto& name : dense.loop.model->joint_names()) {
+    const auto a = log.Series(dense.log_context(), "tau_" + name);
+    const auto b = ipopt.loop.log->Series(ipopt.log_context(), "tau_" + name);
+    for (size_t k = 0; k < 500 && k < a.size(); ++k) max_diff = std::max(max_diff, std::abs(a[k] - b[k]));
+  }
+  std::printf("max |tau_dense - tau_ipopt| over the first second: %.3g N m\n", max_diff);
+  EXPECT_LT(max_diff, 0.05);
+}
+
+}  // namespace
+}  // namespace braver
