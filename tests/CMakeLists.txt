@@ -18,6 +18,7 @@ braver_add_tests(solvers braver_solvers)
 braver_add_tests(plants braver_plants braver_framework)
 braver_add_tests(sensors braver_sensors braver_plants braver_framework)
 braver_add_tests(controllers braver_controllers)
+braver_add_tests(estimators braver_estimators)
 braver_add_tests(diagrams braver_diagrams)
 braver_add_tests(apps braver_app_lib)
 
