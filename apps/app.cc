@@ -8,16 +8,14 @@
 #include "apps/command.h"
 #include "apps/graph_command.h"
 #include "apps/run_command.h"
+#include "apps/walk_scenario.h"
 #include "diagrams/block_library.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
 namespace {
 
-int DemoCommand(const std::vector<std::string>& args) {
-  std::cout << "braver demo: the filter demo (the closed-loop walking demo replaces it once the controller exists)\n";
-  return RunFilterDemo(args, "out/demo");
-}
+int DemoCommand(const std::vector<std::string>& args) { return WalkDemo(args); }
 
 int BlocksCommand(const std::vector<std::string>&) {
   for (const auto& [type, entry] : MakeBlockLibrary().entries()) std::cout << type << "\n    " << entry.first << "\n";

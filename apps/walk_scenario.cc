@@ -12,6 +12,23 @@
 #include "systems/framework/input_error.h"
 
 namespace braver {
+namespace {
+
+void WritePlots(const std::string& log, const std::string& out) {
+  const std::pair<const char*, std::vector<std::string>> plots[] = {
+      {"velocity", {"base_vx,base_vy,base_vz"}},
+      {"attitude", {"roll,pitch", "yaw"}},
+      {"height", {"base_z"}},
+      {"contact_forces", {"grf_left_x,grf_left_y,grf_left_z", "grf_right_x,grf_right_y,grf_right_z"}},
+      {"disturbance", {"dist_fx,dist_fy,dist_fz"}},
+  };
+  for (const auto& [name, panels] : plots) {
+    const std::string png = out + "/" + name + ".png";
+    if (Plot(log, png, panels, std::string("walk: ") + name)) std::cout << "wrote " << png << "\n";
+  }
+}
+
+}  // namespace
 
 int WalkScenario(const std::vector<std::string>& args) {
   CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
@@ -44,11 +61,18 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::ofstream(out + "/summary.json") << ToJson(r.summary);
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "") << "\n";
-  if (plot) {
-    Plot(log, out + "/walk.png", {"base_vx,base_vy", "roll,pitch,yaw", "base_z", "grf_left_z,grf_right_z"}, "walk");
-    std::cout << "wrote " << out << "/walk.png\n";
-  }
+  if (plot) WritePlots(log, out);
   return r.summary.fell ? 3 : 0;
+}
+
+int WalkDemo(const std::vector<std::string>& args) {
+  std::vector<std::string> a = {"--speed", "0.1", "--duration", "12", "--out", "out/demo", "--plot",
+                                "--disturbance", "force:x:pulse:amp=60:start=6:duration=0.1",
+                                "--disturbance", "force:y:sine:amp=5:period=2:start=2"};
+  a.insert(a.end(), args.begin(), args.end());  // later flags override (e.g. --out)
+  std::cout << "braver demo: BRAVER walking at 0.1 m/s for 12 s under a 5 N lateral sine force, pushed forward "
+               "with 60 N for 0.1 s at t = 6 s\n";
+  return WalkScenario(a);
 }
 
 }  // namespace braver

@@ -6,4 +6,6 @@
 
 namespace braver {
 int WalkScenario(const std::vector<std::string>& args);
+// The main demo: the walk with a forward push and a lateral sine force, with plots.
+int WalkDemo(const std::vector<std::string>& args);
 }
