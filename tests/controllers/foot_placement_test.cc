@@ -1,0 +1,252 @@
+#include "systems/controllers/foot_placement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "systems/framework/diagram_builder.h"
+#include "systems/framework/simulator.h"
+#include "tests/controllers/controller_test_util.h"
+
+namespace braver {
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using test::kPeriod;
+using test::ValueSource;
+
+constexpr int kLeft = 0, kRight = 1;
+
+// A state translating at `vel` (no rotation, no joint motion): every body moves at `vel`, so the
+// CoM velocity is exactly `vel`.
+RobotState Translating(const Vector3d& vel, double yaw = 0.0, const Vector2d& xy = Vector2d::Zero()) {
+  Vector12d v = Vector12d::Zero();
+  v.segment<3>(3) = vel;
+  return test::MakeState(test::NominalJoints(), test::Rpy(0, 0, yaw), v, xy);
+}
+
+struct Harness {
+  RobotState state;
+  GaitState gait;  // both standing
+  Vector3d command = Vector3d::Zero();
+  std::unique_ptr<Diagram> diagram;
+  std::unique_ptr<Simulator> sim;
+  FootPlacement* fp = nullptr;
+  RobotModel model{test::BraverUrdf()};  // the test's own copy, at `state`
+
+  explicit Harness(const FootPlacementConfig& c = {}) {
+    state = Translating(Vector3d::Zero());
+    DiagramBuilder b("d");
+    auto& xs = b.Add<ValueSource<RobotState>>("state", &state);
+    auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
+    auto& cs = b.Add<ValueSource<Vector3d>>("command", &command);
+    auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
+    fp = &b.Add<FootPlacement>("placement", c, kPeriod);
+    b.Connect(xs.y(), rm.state());
+    b.Connect(rm.model(), fp->model());
+    b.Connect(gs.y(), fp->gait());
+    b.Connect(cs.y(), fp->command());
+    diagram = b.Build();
+    sim = std::make_unique<Simulator>(*diagram);
+    sim->Initialize();
+  }
+  // One controller tick with the current inputs; returns the targets at the new sample.
+  const FootTargets& Step() {
+    sim->AdvanceTo(sim->time() + kPeriod);
+    test::UpdateModel(&model, state);
+    return sim->context().Get(fp->targets());
+  }
+  const FootTargets& Out() const { return sim->context().Get(fp->targets()); }
+  void Swing(int leg, double progress, bool walking = false) {
+    gait.stance[leg] = false;
+    gait.stance_progress[leg] = 1.0;
+    gait.swing_progress[leg] = progress;
+    gait.walking = walking;
+  }
+};
+
+// The documented rule, evaluated here from the state (heading yaw, lateral side +-1):
+//   p_td = c + c_dot t_rem + clamp_fwd(step) + clamp_lat(+-w + step_lat),
+//   step = c_dot T_st / 2 + k_v (c_dot - v_d) + k_i e_i.
+Vector3d Expected(const FootPlacementConfig& c, const Vector3d& com, const Vector3d& cd, const Vector3d& vd, int leg,
+                  double progress, double yaw, const Vector2d& integral = Vector2d::Zero()) {
+  const double T_st = 0.22, T_sw = 0.18;
+  const double t_rem = (1 - progress) * T_sw;
+  const Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
+  const Vector2d step = cd.head<2>() * T_st / 2 + c.k_v * (cd - vd).head<2>() + c.k_i * integral;
+  const double side = leg == kLeft ? 1.0 : -1.0;
+  const double fwd = std::clamp(step.dot(heading), -c.max_step, c.max_step);
+  const double lat = side * std::clamp(side * (side * c.lateral_offset + step.dot(left)), c.min_width, c.max_width);
+  const Vector2d p = com.head<2>() + cd.head<2>() * t_rem + fwd * heading + lat * left;
+  return Vector3d(p.x(), p.y(), c.foot_radius + c.touchdown_z);
+}
+
+TEST(FootPlacement, StanceFeetStayWhereTheyAre) {
+  Harness h;
+  const FootTargets& t = h.Out();
+  test::UpdateModel(&h.model, h.state);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT((t.touchdown[i] - h.model.foot_position(i)).norm(), 1e-12);
+    EXPECT_LT((t.liftoff[i] - h.model.foot_position(i)).norm(), 1e-12);
+  }
+  EXPECT_GT(h.model.foot_position(kLeft).y(), 0.0);  // foot 0 is the left one
+}
+
+TEST(FootPlacement, TouchdownFollowsTheDocumentedFormula) {
+  const FootPlacementConfig c;
+  for (const double yaw : {0.0, 0.4, -2.0}) {
+    for (const Vector3d& vel : {Vector3d(0.3, -0.1, 0.0), Vector3d(-0.2, 0.15, 0.05), Vector3d(0, 0, 0)}) {
+      for (int leg : {kLeft, kRight}) {
+        Harness h(c);
+        h.state = Translating(vel, yaw, Vector2d(0.3, -0.2));
+        h.command = Vector3d(0.1, 0.05, 0.0);
+        h.Step();
+        h.Swing(leg, 0.2);
+        const FootTargets& t = h.Step();
+        ASSERT_LT((h.model.com_velocity() - vel).norm(), 1e-12);
+        const Vector3d e = Expected(c, h.model.com_position(), vel, h.command, leg, 0.2, yaw);
+        EXPECT_LT((t.touchdown[leg] - e).norm(), 1e-12) << "yaw " << yaw << " leg " << leg << "\n"
+                                                        << t.touchdown[leg].transpose() << "\n"
+                                                        << e.transpose();
+        // The other (stance) foot stays where it is.
+        EXPECT_LT((t.touchdown[1 - leg] - h.model.foot_position(1 - leg)).norm(), 1e-12);
+      }
+    }
+  }
+}
+
+// A capture-point check of the constants: at rest with zero command, the target is the
+// predicted CoM plus the lateral offset only.
+TEST(FootPlacement, AtRestStepsBesideTheCoM) {
+  Harness h;
+  h.Step();
+  h.Swing(kRight, 0.5);
+  const FootTargets& t = h.Step();
+  const Vector3d c = h.model.com_position();
+  EXPECT_NEAR(t.touchdown[kRight].x(), c.x(), 1e-12);
+  EXPECT_NEAR(t.touchdown[kRight].y(), c.y() - 0.12, 1e-12);
+  EXPECT_NEAR(t.touchdown[kRight].z(), 0.020, 1e-15);
+}
+
+TEST(FootPlacement, StepsAreClamped) {
+  const FootPlacementConfig c;
+  struct Case {
+    Vector3d vel;
+    int leg;
+    double fwd, lat;  // expected offsets from the predicted CoM (heading frame), m
+  };
+  // Forward: step.x = 0.11 vx + 0.08 vx. Lateral for the right leg: -0.12 + 0.19 vy.
+  const Case cases[] = {
+      {Vector3d(3.0, 0.0, 0), kRight, 0.20, -0.12},    // too long forward: max_step
+      {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, 0.12},    // too long backward
+      {Vector3d(0.0, 2.0, 0), kRight, 0.0, -0.05},     // would cross under the CoM: min_width
+      {Vector3d(0.0, -2.0, 0), kLeft, 0.0, 0.05},      // left foot likewise
+      {Vector3d(0.0, -3.0, 0), kRight, 0.0, -0.30},    // too wide: max_width
+      {Vector3d(0.0, 3.0, 0), kLeft, 0.0, 0.30},
+  };
+  for (const double yaw : {0.0, 1.2}) {
+    const Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
+    for (const Case& k : cases) {
+      Harness h(c);
+      // The velocity is given in the heading frame.
+      const Vector2d vw = k.vel.x() * heading + k.vel.y() * left;
+      const Vector3d vel(vw.x(), vw.y(), 0.0);
+      h.state = Translating(vel, yaw);
+      h.Step();
+      h.Swing(k.leg, 0.4);
+      const FootTargets& t = h.Step();
+      const Vector2d c_td = h.model.com_position().head<2>() + vel.head<2>() * 0.6 * 0.18;
+      const Vector2d d = t.touchdown[k.leg].head<2>() - c_td;
+      EXPECT_NEAR(d.dot(heading), k.fwd, 1e-12) << k.vel.transpose() << " yaw " << yaw;
+      EXPECT_NEAR(d.dot(left), k.lat, 1e-12) << k.vel.transpose() << " yaw " << yaw;
+    }
+  }
+}
+
+TEST(FootPlacement, LiftoffIsRecordedAtTheSwingStart) {
+  Harness h;
+  h.Step();
+  test::UpdateModel(&h.model, h.state);
+  const Vector3d foot0 = h.model.foot_position(kRight);
+  h.Swing(kRight, 0.0);
+  const FootTargets& t0 = h.Step();
+  EXPECT_LT((t0.liftoff[kRight] - foot0).norm(), 1e-12);
+  // The robot moves on: the lift-off point stays where the foot left the ground.
+  for (int k = 1; k < 10; ++k) {
+    h.state = Translating(Vector3d(0.2, 0, 0), 0.0, Vector2d(0.01 * k, 0.0));
+    h.Swing(kRight, 0.05 * k);
+    const FootTargets& t = h.Step();
+    EXPECT_GT((h.model.foot_position(kRight) - foot0).norm(), 0.005);
+    EXPECT_LT((t.liftoff[kRight] - foot0).norm(), 1e-12) << k;
+  }
+  // Back in stance and swinging again: a new lift-off point.
+  h.gait = GaitState{};
+  h.Step();
+  h.Swing(kRight, 0.0);
+  const FootTargets& t2 = h.Step();
+  EXPECT_LT((t2.liftoff[kRight] - h.model.foot_position(kRight)).norm(), 1e-12);
+  EXPECT_GT((t2.liftoff[kRight] - foot0).norm(), 0.05);
+}
+
+TEST(FootPlacement, TargetIsFrozenAfterFreezeAfter) {
+  const FootPlacementConfig c;  // freeze_after 0.85
+  Harness h(c);
+  h.Step();
+  h.Swing(kRight, 0.80);
+  h.Step();
+  // Before the freeze the target follows the state.
+  h.state = Translating(Vector3d(0.3, 0.0, 0.0));
+  h.Swing(kRight, 0.84);
+  const Vector3d before = h.Step().touchdown[kRight];
+  EXPECT_LT((before - Expected(c, h.model.com_position(), Vector3d(0.3, 0, 0), Vector3d::Zero(), kRight, 0.84, 0.0)).norm(),
+            1e-12);
+  // After it the target holds whatever the state does.
+  for (double s : {0.86, 0.9, 0.95, 0.99}) {
+    h.state = Translating(Vector3d(-0.4, 0.3, 0.0), 0.0, Vector2d(0.05, 0.02));
+    h.Swing(kRight, s);
+    EXPECT_LT((h.Step().touchdown[kRight] - before).norm(), 1e-15) << s;
+  }
+}
+
+// e_i integrates (c_dot - v_d) over the walking ticks (period 2 ms), clamped to 0.3 m.
+TEST(FootPlacement, IntegralOfTheVelocityError) {
+  const FootPlacementConfig c;
+  Harness h(c);
+  const Vector3d vel(0.25, -0.1, 0.0), vd(0.05, 0.0, 0.0);
+  h.state = Translating(vel);
+  h.command = vd;
+  h.gait.walking = true;
+  for (int k = 0; k < 49; ++k) h.Step();  // Update at t = 0 ... 96 ms with walking: 49 updates
+  h.Swing(kRight, 0.3, true);
+  const FootTargets& t = h.Step();  // + the update at 98 ms: 50 updates
+  const Vector2d integral = 50 * kPeriod * (vel - vd).head<2>();
+  EXPECT_LT((t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, integral)).norm(), 1e-12)
+      << t.touchdown[kRight].transpose();
+  // Clamped: after long enough the integral saturates at +-max_integral per axis.
+  for (int k = 0; k < 4000; ++k) h.Step();
+  h.Swing(kRight, 0.3, true);
+  const Vector2d sat(c.max_integral, -c.max_integral);
+  const FootTargets& t2 = h.Step();
+  EXPECT_LT((t2.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, sat)).norm(), 1e-12)
+      << t2.touchdown[kRight].transpose();
+}
+
+TEST(FootPlacement, BadParametersThrow) {
+  auto make = [](FootPlacementConfig c) { FootPlacement f("fp", c, kPeriod); };
+  FootPlacementConfig c;
+  c.min_width = 0.4;  // > max_width
+  EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.min_width = -0.1;
+  EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.max_step = 0.0;
+  EXPECT_THROW(make(c), InputError);
+  EXPECT_NO_THROW(make(FootPlacementConfig{}));
+}
+
+}  // namespace
+}  // namespace braver
