@@ -2,6 +2,7 @@
 
 #include "systems/framework/register_framework_blocks.h"
 #include "systems/primitives/register_primitive_blocks.h"
+#include "systems/sensors/register_sensor_blocks.h"
 
 namespace braver {
 
@@ -9,6 +10,7 @@ BlockRegistry MakeBlockLibrary() {
   BlockRegistry r;
   RegisterFrameworkBlocks(r);
   RegisterPrimitiveBlocks(r);
+  RegisterSensorBlocks(r);
   return r;
 }
 
