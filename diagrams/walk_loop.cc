@@ -86,13 +86,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = NominalStance();
   auto& plant = b.Add<BraverPlant>("plant", pc, T);
   loop.model = std::make_unique<RobotModel>(plant.model());
-  ControllerConfig cc = o.controller;
-  if (cc.trunk.com_height <= 0.0) {  // auto: the CoM height of the initial standing pose
-    const PlantState& s0 = plant.initial_state();
-    loop.model->Update(s0.q, s0.v);
-    cc.trunk.com_height = loop.model->com_position().z();
-  }
-  auto& controller = b.Add(BuildWalkingController(*loop.model, cc, o.qp_solver));
+  auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
   auto& command = b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, 0.0), T);
   auto& disturbance = b.Add<DisturbanceSource>("disturbance", o.disturbances, T);
   auto& telemetry = b.Add<WalkTelemetry>("telemetry", T);

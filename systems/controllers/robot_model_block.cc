@@ -2,8 +2,16 @@
 
 namespace braver {
 
+RobotModelBlock::RobotModelBlock(std::string name, const std::string& urdf_path, double period_s)
+    : RobotModelBlock(std::move(name), std::make_unique<RobotModel>(urdf_path), period_s) {}
+
+RobotModelBlock::RobotModelBlock(std::string name, std::unique_ptr<RobotModel> owned, double period_s)
+    : RobotModelBlock(std::move(name), *owned, period_s) {
+  owned_ = std::move(owned);  // the object, and so prototype_, stays where it is
+}
+
 RobotModelBlock::RobotModelBlock(std::string name, const RobotModel& prototype, double period_s)
-    : System(std::move(name)), prototype_(prototype) {
+    : System(std::move(name)), prototype_(&prototype) {
   if (prototype.nv() != kNv || prototype.num_feet() != kNumLegs) {
     throw InputError("the walking controller needs a biped with two 3-DoF legs (nv = 12, 2 feet); the model has nv = " +
                      std::to_string(prototype.nv()) + " and " + std::to_string(prototype.num_feet()) + " feet");
@@ -12,7 +20,7 @@ RobotModelBlock::RobotModelBlock(std::string name, const RobotModel& prototype, 
   state_ = DeclareInput<RobotState>("state");
   model_ = DeclareOutput<ModelView>("model", "", &RobotModelBlock::CalcModel, {state_.index});
   scratch_ = DeclareScratch<Scratch>("model", [this] {
-    return Scratch{RobotModel(prototype_.urdf()), Eigen::VectorXd::Zero(13), Eigen::VectorXd::Zero(12)};
+    return Scratch{RobotModel(prototype_->urdf()), Eigen::VectorXd::Zero(13), Eigen::VectorXd::Zero(12)};
   });
 }
 

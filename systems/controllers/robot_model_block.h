@@ -6,6 +6,7 @@
 //
 // Ports: input  state  RobotState (q, v; see controller_types.h)
 //        output model  ModelView  (feedthrough from state)
+#include <memory>
 #include <string>
 
 #include "plants/robot_model.h"
@@ -23,6 +24,9 @@ struct ModelView {
 class RobotModelBlock final : public System {
  public:
   RobotModelBlock(std::string name, const RobotModel& prototype, double period_s);
+  // Loads its own model from a URDF file (InputError if it cannot).
+  RobotModelBlock(std::string name, const std::string& urdf_path, double period_s);
+  const RobotModel& prototype() const { return *prototype_; }
   std::string kind() const override { return "RobotModel"; }
   InputPort<RobotState> state() const { return state_; }
   OutputPort<ModelView> model() const { return model_; }
@@ -32,9 +36,11 @@ class RobotModelBlock final : public System {
     RobotModel model;
     Eigen::VectorXd q, v;
   };
+  RobotModelBlock(std::string name, std::unique_ptr<RobotModel> owned, double period_s);
   void CalcModel(const Context& ctx, ModelView* out) const;
 
-  const RobotModel& prototype_;
+  std::unique_ptr<RobotModel> owned_;
+  const RobotModel* prototype_;
   InputPort<RobotState> state_;
   OutputPort<ModelView> model_;
   StateIndex<Scratch> scratch_;

@@ -60,7 +60,8 @@ void TrunkPlanner::CalcBody(const Context& ctx, BodyReference* out) const {
   const Eigen::Vector3d& cmd = ctx.input(command_);
   const Eigen::Matrix3d& R = m.torso_rotation();
   const double yaw = mem.yaw_set ? mem.yaw_d : std::atan2(R(1, 0), R(0, 0));
-  out->com << m.com_position().x(), m.com_position().y(), config_.com_height;
+  const double z0 = config_.com_height > 0.0 ? config_.com_height : (mem.yaw_set ? mem.z0 : m.com_position().z());
+  out->com << m.com_position().x(), m.com_position().y(), z0;
   out->com_vel << cmd.x(), cmd.y(), 0.0;
   out->rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   out->omega << 0.0, 0.0, cmd.z();
@@ -151,6 +152,7 @@ void TrunkPlanner::Update(Context& ctx) const {
   if (!mem.yaw_set) {
     const Eigen::Matrix3d& R = ctx.input(model_).model->torso_rotation();
     mem.yaw_d = std::atan2(R(1, 0), R(0, 0));
+    mem.z0 = ctx.input(model_).model->com_position().z();
     mem.yaw_set = true;
   }
   mem.yaw_d += ctx.input(command_).z() * period_;

@@ -2,7 +2,8 @@
 // TrunkPlanner: the paper's trunk planner (Sec. III-A, eqs. 19-23) with disturbance
 // compensation, and the trunk references of Fig. 2.
 //
-// References (BodyReference): c^d = (c_x, c_y, z0) (the horizontal CoM is steered by the foot
+// References (BodyReference): c^d = (c_x, c_y, z0) (z0 = com_height, or the CoM height at the
+// first sample when com_height <= 0) (the horizontal CoM is steered by the foot
 // placement, not by the stance forces of a point-foot biped), c_dot^d = (v_d,x, v_d,y, 0),
 // R^d = Rz(yaw^d) level, omega^d = 0; yaw^d integrates the commanded yaw rate from the initial
 // heading.
@@ -63,7 +64,8 @@ class TrunkPlanner final : public System {
  private:
   struct Memory {
     double yaw_d = 0.0;
-    bool yaw_set = false;
+    bool yaw_set = false;  // the heading and (com_height <= 0) the CoM height are latched at the first update
+    double z0 = 0.0;
     ContactPlan last;
   };
   struct Work {

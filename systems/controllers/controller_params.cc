@@ -1,0 +1,66 @@
+#include "systems/controllers/controller_params.h"
+
+namespace braver {
+namespace {
+
+template <int N>
+void Vec(const Params& p, const std::string& key, Eigen::Matrix<double, N, 1>* v) {
+  if (p.Has(key)) *v = p.GetVector(key, N);
+}
+void Num(const Params& p, const std::string& key, double* v) { *v = p.GetDouble(key, *v); }
+
+}  // namespace
+
+void ReadParams(const Params& p, GaitConfig* c) {
+  Num(p, "cycle_s", &c->cycle_s);
+  Num(p, "duty", &c->duty);
+  Num(p, "start_s", &c->start_s);
+}
+
+void ReadParams(const Params& p, FootPlacementConfig* c) {
+  for (auto [k, v] : {std::pair{"k_v", &c->k_v}, {"k_i", &c->k_i}, {"max_integral", &c->max_integral},
+                      {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width},
+                      {"max_step", &c->max_step}, {"freeze_after", &c->freeze_after}, {"foot_radius", &c->foot_radius},
+                      {"touchdown_z", &c->touchdown_z}}) {
+    Num(p, k, v);
+  }
+}
+
+void ReadParams(const Params& p, TrunkPlannerConfig* c) {
+  Num(p, "com_height", &c->com_height);
+  Vec(p, "kp_com", &c->kp_com);
+  Vec(p, "kd_com", &c->kd_com);
+  Vec(p, "kp_rot", &c->kp_rot);
+  Vec(p, "kd_rot", &c->kd_rot);
+  Vec(p, "q1", &c->q1);
+  for (auto [k, v] : {std::pair{"q2", &c->q2}, {"mu", &c->mu}, {"fz_min", &c->fz_min}, {"fz_max", &c->fz_max}, {"ramp", &c->ramp}}) {
+    Num(p, k, v);
+  }
+}
+
+void ReadParams(const Params& p, TaskGains* c) {
+  Vec(p, "kp_rot", &c->kp_rot);
+  Vec(p, "kd_rot", &c->kd_rot);
+  Vec(p, "kp_com", &c->kp_com);
+  Vec(p, "kd_com", &c->kd_com);
+  Vec(p, "kp_swing", &c->kp_swing);
+  Vec(p, "kd_swing", &c->kd_swing);
+  Num(p, "damping", &c->damping);
+}
+
+void ReadParams(const Params& p, TorqueQpConfig* c) {
+  Vec(p, "w1", &c->w1);
+  Vec(p, "w2", &c->w2);
+  for (auto [k, v] : {std::pair{"w_force", &c->w_force}, {"w_eps", &c->w_eps}, {"w_eta", &c->w_eta}, {"mu", &c->mu}, {"fz_max", &c->fz_max}}) {
+    Num(p, k, v);
+  }
+}
+
+void ReadParams(const Params& p, JointFeedbackConfig* c) {
+  Vec(p, "kp_stance", &c->kp_stance);
+  Vec(p, "kd_stance", &c->kd_stance);
+  Vec(p, "kp_swing", &c->kp_swing);
+  Vec(p, "kd_swing", &c->kd_swing);
+}
+
+}  // namespace braver
