@@ -1,6 +1,7 @@
 #include "diagrams/diagram_catalog.h"
 
 #include "diagrams/filter_demo.h"
+#include "diagrams/plant_diagram.h"
 
 namespace braver {
 
@@ -9,6 +10,9 @@ const std::vector<CatalogEntry>& DiagramCatalog() {
       {"demo", "the filter demo: sine -> Gaussian noise -> low-pass (eq. 4) -> moving average (eq. 18) -> log",
        [] { return BuildFilterDemo().diagram; }},
       {"filter-demo", "same as demo", [] { return BuildFilterDemo().diagram; }},
+      {"plant", "BRAVER with its sensors: plant -> IMU, joint encoders, telemetry -> log", [] { return BuildPlantDiagram().diagram; }},
+      {"drop", "the drop scenario: plant on the vertical gantry, encoders -> joint PD stance hold -> plant, IMU, log",
+       [] { return BuildPlantDiagram(DropPlantOptions({})).diagram; }},
   };
   return catalog;
 }
