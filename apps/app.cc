@@ -7,6 +7,7 @@
 
 #include "apps/command.h"
 #include "apps/graph_command.h"
+#include "apps/model_command.h"
 #include "apps/run_command.h"
 #include "apps/walk_scenario.h"
 #include "diagrams/block_library.h"
@@ -33,6 +34,7 @@ const std::vector<Command>& Commands() {
       {"run", "run a scenario: braver run SCENARIO --out DIR [options] (braver run --help lists them)", RunCommand},
       {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
       {"blocks", "list the block types a diagram spec can use", BlocksCommand},
+      {"model", "print the robot model at one state as JSON: braver model --random SEED|--state FILE --json", ModelCommand},
       {"test", "build and run the whole test suite (ctest)", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
   };

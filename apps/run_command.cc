@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/cli.h"
+#include "apps/drop_scenario.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/walk_scenario.h"
@@ -28,6 +29,8 @@ const std::vector<Scenario>& Scenarios() {
        FilterDemoScenario},
       {"walk", "BRAVER walking under the whole-body controller: DIR/log.csv, DIR/summary.json (exit 3 if it fell)",
        WalkScenario},
+      {"drop", "BRAVER on a vertical gantry dropped 2 cm onto the ground, joint PD stance hold: DIR/log.csv, DIR/summary.json",
+       DropScenario},
   };
   return s;
 }
