@@ -228,7 +228,9 @@ TEST(KinWbc, StanceFeetDoNotMoveToFirstOrder) {
 // the stance feet: some base motion must still keep both feet where they are. BUG (the same as
 // WholeBodyPlanner.InfeasibleLowerTaskDoesNotDisturbHigherOnes): the damped pseudo-inverse makes
 // N_i = N_{i-1} (I - J_pre^+ J_pre) an inexact projector (J_c N_1 = O(lambda^2)), and the singular
-// CoM level amplifies the leak by 1 / lambda^2: the feet move by 0.8 mm for a 1 cm CoM request.
+// CoM level amplifies the leak by 1 / lambda^2: for a 1 cm CoM and 0.01 rad yaw request the full
+// correction moves the feet by ~5 mm and misses the yaw by 2.4e-3 rad (no base motion can hold the
+// feet: residual 0.8 mm). A thresholded pseudo-inverse (singular values < 1e-6 dropped) gives 1e-8.
 TEST(KinWbc, SingularLowerTaskDoesNotMoveTheFeet) {
   Harness h(test::MakeState(Vector6d::Zero()));
   h.body.com += Vector3d(0.0, 0.0, 0.01);
