@@ -9,7 +9,9 @@
 // j_max (`max_angular_jerk`, rad/s^3) is the largest angular jerk the estimate must follow
 // ("sized from the maximum tolerable disturbance": a torque rate tau_dot on a body of inertia
 // I gives j = tau_dot / I; a foot impact of ~40 N rising in ~10 ms at a 0.15 m lever on
-// BRAVER's ~0.1 kg m^2 is ~6000 rad/s^3, a 2.5 N m disturbance over ~25 ms ~1000 rad/s^3).
+// BRAVER's ~0.1 kg m^2 is ~6000 rad/s^3, a 2.5 N m disturbance over ~25 ms ~1000 rad/s^3;
+// default 1000 rad/s^3). A larger j_max follows faster changes with more noise: with the
+// default gyro noise the estimate's RMSE is ~2 rad/s^2 at 500 rad/s^3, ~4 at 2000 (tests).
 // R = diag(sigma_phi^2 I, sigma_omega^2 I): the attitude and gyro noise.
 //
 // The measurements. omega = R omega_b (the gyro rotated into world). phi: eq. 13 needs
@@ -44,7 +46,7 @@ namespace braver {
 
 struct AngularAccelerationKfConfig {
   double period_s = 2e-3;            // dt, s
-  double max_angular_jerk = 2000.0;  // j_max, rad/s^3 (see the class comment)
+  double max_angular_jerk = 1000.0;  // j_max, rad/s^3 (see the class comment)
   double attitude_noise = 1e-3;      // sigma_phi, rad: the IMU attitude's noise (per sample)
   double gyro_noise = 0.01;          // sigma_omega, rad/s: the gyro's noise (per sample); the
                                      // paper's eq. 32 experiment: 1 rad/s
