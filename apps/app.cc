@@ -19,7 +19,8 @@ namespace {
 int DemoCommand(const std::vector<std::string>& args) { return WalkDemo(args); }
 
 int BlocksCommand(const std::vector<std::string>&) {
-  for (const auto& [type, entry] : MakeBlockLibrary().entries()) std::cout << type << "\n    " << entry.first << "\n";
+  const BlockRegistry library = MakeBlockLibrary();
+  for (const auto& [type, entry] : library.entries()) std::cout << type << "\n    " << entry.first << "\n";
   return 0;
 }
 

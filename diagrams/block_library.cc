@@ -1,5 +1,8 @@
 #include "diagrams/block_library.h"
 
+#include "diagrams/walk_telemetry.h"
+#include "plants/register_plant_blocks.h"
+#include "systems/controllers/register_controller_blocks.h"
 #include "systems/framework/register_framework_blocks.h"
 #include "systems/primitives/register_primitive_blocks.h"
 #include "systems/sensors/register_sensor_blocks.h"
@@ -10,6 +13,12 @@ BlockRegistry MakeBlockLibrary() {
   BlockRegistry r;
   RegisterFrameworkBlocks(r);
   RegisterPrimitiveBlocks(r);
+  RegisterPlantBlocks(r);
+  RegisterControllerBlocks(r);
+  r.Register("WalkTelemetry", "flattens the walking loop's struct ports into log vectors",
+             [](const std::string& name, const Params& p) -> std::unique_ptr<System> {
+               return std::make_unique<WalkTelemetry>(name, p.GetDouble("period", 0.002));
+             });
   RegisterSensorBlocks(r);
   return r;
 }

@@ -18,12 +18,6 @@
 
 namespace braver {
 
-Eigen::VectorXd NominalStance() {
-  Eigen::VectorXd q(6);
-  q << 0.0, -0.7, 1.3, 0.0, -0.7, 1.3;  // abad, hip, knee per leg (shared/braver.md)
-  return q;
-}
-
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& c,
                                                 const std::string& qp_solver) {
   TorqueQp::SolverFactory solver;
@@ -83,7 +77,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   DiagramBuilder b("walk");
   b.SetBaseStep(0.5e-3);
   PlantConfig pc = o.plant;
-  if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = NominalStance();
+  if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = BraverNominalStance();
   auto& plant = b.Add<BraverPlant>("plant", pc, T);
   loop.model = std::make_unique<RobotModel>(plant.model());
   auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));

@@ -18,7 +18,7 @@
 namespace braver {
 
 struct WalkOptions {
-  PlantConfig plant;
+  PlantConfig plant;            // initial_joint_positions empty: BraverNominalStance()
   ControllerConfig controller;
   std::vector<DisturbanceSpec> disturbances;
   double speed = 0.05;          // m/s, commanded forward speed (world x)
@@ -44,9 +44,6 @@ struct WalkLoop {
 // gait (GaitState). `model` must outlive the diagram. qp_solver: dense | ipopt.
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& config,
                                                 const std::string& qp_solver);
-
-// BRAVER's nominal stance (hip -0.7 rad, knee 1.3 rad, abad 0), the default initial pose.
-Eigen::VectorXd NominalStance();
 
 WalkLoop BuildWalkLoop(const WalkOptions& options);
 
