@@ -7,9 +7,10 @@
 // The CoM acceleration c_ddot. The IMU measures the specific force f at the torso origin, so
 //   a_o = R f + g_world                                  (torso-origin acceleration, world)
 // The paper takes c_ddot = a_o (`leg_motion_correction` = false). But the CoM is not at the
-// torso origin (on BRAVER it is ~7 cm below it, and the legs are half the mass): in flight
-// a torque that spins the torso, or a swinging leg, changes a_o by tens of N / M without any
-// external force. With `leg_motion_correction` = true (the default) the block adds the
+// torso origin (on BRAVER ~3 cm ahead of it at the nominal stance) and the legs are half the
+// mass: a torque that spins the torso, or a swinging leg, changes a_o without any external
+// force (in the tests, in flight: 6.7 N RMS of error under the paper's 2.5 N m roll torque,
+// 17.5 N with the legs swinging at 2.5 Hz; 0.03 N and 0.2 N with the correction). With `leg_motion_correction` = true (the default) the block adds the
 // acceleration of the CoM relative to the torso origin, r = c - p_o = R r_b(theta):
 //   c_ddot = a_o + omega_dot x r + omega x (omega x r) + 2 omega x (R r_b_dot) + R r_b_ddot
 // where r_b = R' r is the CoM in the torso frame (a function of the joint angles only),

@@ -58,7 +58,8 @@ struct InteractionForceEstimatorConfig {
   double cutoff_hz = 500.0;     // f_c of eq. 4, Hz (paper, Sec. IV-B: 500 Hz)
   double period_s = 2e-3;       // dt, s (500 Hz)
   double max_condition = 50.0;  // cond(S_leg J') above which a leg counts as singular (BRAVER's
-                                // legs: ~3 at the nominal stance, 50 at a knee of ~0.05 rad)
+                                // legs: 3.6 at the nominal stance, ~5 / knee angle when bent
+                                // less: 10 at the knee limit 0.5 rad, 50 at ~0.1 rad)
 };
 
 class InteractionForceEstimator final : public System {
