@@ -42,9 +42,17 @@ int DropScenario(const std::vector<std::string>& args) {
   PlantDiagram d = BuildPlantDiagram(po);
   Simulator sim(*d.diagram);
   const BraverPlant& plant = *d.plant;
-  sim.AddStopCondition("not finite", [&plant](const DiagramContext& c) -> std::optional<std::string> {
+  // The robot fell: the torso origin below 30 % of its initial height (the legs gave way), or a
+  // state that is not finite.
+  const double min_height = 0.3 * po.plant.initial_torso_height;
+  sim.AddStopCondition("fell", [&plant, min_height](const DiagramContext& c) -> std::optional<std::string> {
     const RobotState& s = c.Get(plant.state());
     if (!s.q.allFinite() || !s.v.allFinite()) return std::string("the state is not finite");
+    if (s.q[2] < min_height) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "torso origin at %.3f m, below %.3f m", s.q[2], min_height);
+      return std::string(buf);
+    }
     return std::nullopt;
   });
   const auto start = std::chrono::steady_clock::now();
@@ -56,6 +64,8 @@ int DropScenario(const std::vector<std::string>& args) {
   DropSummary s = SummarizeDrop(*d.log, log_ctx, plant.initial_state().mass, g);
   s.wall_time_s = wall;
   s.realtime_factor = wall > 0 ? r.time / wall : 0.0;
+  s.fell = r.stopped;
+  s.reason = r.reason;
   const std::string log = out + "/log.csv";
   d.log->WriteCsv(log_ctx, log);
   CheckWritableFile(out + "/summary.json");
@@ -69,7 +79,7 @@ int DropScenario(const std::vector<std::string>& args) {
   if (plot && Plot(log, out + "/drop.png", {"base_z", "grf_left_z,grf_right_z", "imu_fz"}, "drop"))
     std::cout << "wrote " << out << "/drop.png\n";
   if (r.stopped) {
-    std::cerr << "braver run drop: the run stopped at t = " << r.time << " s: " << r.reason << "\n";
+    std::cerr << "braver run drop: stopped at t = " << r.time << " s: " << r.reason << "\n";
     return 3;
   }
   return 0;

@@ -151,6 +151,10 @@ std::string ToJson(const DropSummary& s) {
   field("height_range_m", Num(s.height_range_m));
   field("max_abs_vz", Num(s.max_abs_vz));
   field("settled", s.settled ? "true" : "false");
+  field("fell", s.fell ? "true" : "false");
+  std::string reason = "\"";
+  for (char c : s.reason) reason += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  field("reason", reason + "\"");
   field("wall_time_s", Num(s.wall_time_s));
   field("realtime_factor", Num(s.realtime_factor), true);
   return o + "}\n";

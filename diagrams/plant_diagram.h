@@ -76,6 +76,8 @@ struct DropSummary {
   double height_range_m = 0.0;         // max - min torso height over the window
   double max_abs_vz = 0.0;             // m/s, over the window
   bool settled = false;
+  bool fell = false;                   // the run was stopped (set by the caller)
+  std::string reason;                  // why ("" if it ran to the end)
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;        // simulated s per wall s
 };
