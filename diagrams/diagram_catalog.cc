@@ -2,6 +2,7 @@
 
 #include "diagrams/filter_demo.h"
 #include "diagrams/plant_diagram.h"
+#include "diagrams/walk_loop.h"
 
 namespace braver {
 
@@ -13,6 +14,14 @@ const std::vector<CatalogEntry>& DiagramCatalog() {
       {"plant", "BRAVER with its sensors: plant -> IMU, joint encoders, telemetry -> log", [] { return BuildPlantDiagram().diagram; }},
       {"drop", "the drop scenario: plant on the vertical gantry, encoders -> joint PD stance hold -> plant, IMU, log",
        [] { return BuildPlantDiagram(DropPlantOptions({})).diagram; }},
+      {"closed-loop", "the paper's Fig. 2: plant, gait scheduler, foot placement, swing, trunk planner, whole-body "
+                      "planner, KinWBC, torque QP, joint feedback, disturbance, log",
+       [] { return BuildWalkLoop(WalkOptions{}).diagram; }},
+      {"controller", "the walking controller alone (the nested diagram of closed-loop)",
+       [] {
+         const RobotModel model(UrdfModel::BraverUrdfPath());
+         return BuildWalkingController(model, ControllerConfig{}, "dense");
+       }},
   };
   return catalog;
 }

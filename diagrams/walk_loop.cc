@@ -28,7 +28,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   }
   const double T = c.period_s;
   DiagramBuilder b("controller");
-  auto& rm = b.Add<RobotModelBlock>("robot_model", model, T);
+  auto& rm = b.Add<RobotModelBlock>("robot_model", model.urdf(), T);  // owns its copy of the model
   auto& gait = b.Add<GaitScheduler>("gait_scheduler", c.gait, T);
   auto& place = b.Add<FootPlacement>("foot_placement", c.foot_placement, T);
   auto& swing = b.Add<SwingTrajectory>("swing_trajectory", c.swing_height, T);

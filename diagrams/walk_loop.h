@@ -33,7 +33,7 @@ struct WalkLoop {
   const BraverPlant* plant = nullptr;  // owned by the diagram
   const LogSink* log = nullptr;
   const System* controller = nullptr;  // the nested controller diagram
-  std::unique_ptr<RobotModel> model;   // the controller's model (outlives the diagram's use)
+  std::unique_ptr<RobotModel> model;   // a model of the robot for the caller (joint names, limits)
   OutputPort<Eigen::Matrix<double, 6, 1>> tau;  // the controller's torques (N m)
   OutputPort<JointCommand> command;             // tau^cmd and the QP failure counts
 };
@@ -41,7 +41,7 @@ struct WalkLoop {
 // The controller alone as a diagram "controller" with inputs state (RobotState),
 // external_wrench (Vector<6>, W_ext, default 0), command (Vector<3>: vx, vy m/s, yaw rate
 // rad/s; default 0) and outputs tau (Vector<6>), joint_command (JointCommand), body (BodyReference),
-// gait (GaitState). `model` must outlive the diagram. qp_solver: dense | ipopt.
+// gait (GaitState). The diagram keeps its own copy of `model`. qp_solver: dense | ipopt.
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& config,
                                                 const std::string& qp_solver);
 

@@ -5,6 +5,9 @@ namespace braver {
 RobotModelBlock::RobotModelBlock(std::string name, const std::string& urdf_path, double period_s)
     : RobotModelBlock(std::move(name), std::make_unique<RobotModel>(urdf_path), period_s) {}
 
+RobotModelBlock::RobotModelBlock(std::string name, const UrdfModel& urdf, double period_s)
+    : RobotModelBlock(std::move(name), std::make_unique<RobotModel>(urdf), period_s) {}
+
 RobotModelBlock::RobotModelBlock(std::string name, std::unique_ptr<RobotModel> owned, double period_s)
     : RobotModelBlock(std::move(name), *owned, period_s) {
   owned_ = std::move(owned);  // the object, and so prototype_, stays where it is

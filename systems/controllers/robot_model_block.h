@@ -24,8 +24,9 @@ struct ModelView {
 class RobotModelBlock final : public System {
  public:
   RobotModelBlock(std::string name, const RobotModel& prototype, double period_s);
-  // Loads its own model from a URDF file (InputError if it cannot).
+  // Owns its own model, from a URDF file (InputError if it cannot) or a parsed URDF model.
   RobotModelBlock(std::string name, const std::string& urdf_path, double period_s);
+  RobotModelBlock(std::string name, const UrdfModel& urdf, double period_s);
   const RobotModel& prototype() const { return *prototype_; }
   std::string kind() const override { return "RobotModel"; }
   InputPort<RobotState> state() const { return state_; }

@@ -45,8 +45,10 @@ std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
       case 2: AddVectorChannel<2>(*sink, ch, cols, units); break;
       case 3: AddVectorChannel<3>(*sink, ch, cols, units); break;
       case 6: AddVectorChannel<6>(*sink, ch, cols, units); break;
+      case 4: AddVectorChannel<4>(*sink, ch, cols, units); break;
+      case 9: AddVectorChannel<9>(*sink, ch, cols, units); break;
       case 12: AddVectorChannel<12>(*sink, ch, cols, units); break;
-      default: p.Fail("channels", "channel '" + ch + "' has size " + std::to_string(size) + "; supported sizes: 1, 2, 3, 6, 12");
+      default: p.Fail("channels", "channel '" + ch + "' has size " + std::to_string(size) + "; supported sizes: 1, 2, 3, 4, 6, 9, 12");
     }
   }
   return sink;

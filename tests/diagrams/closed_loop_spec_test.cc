@@ -1,0 +1,41 @@
+// The closed loop wired once in C++ (diagrams/walk_loop.cc) and once as a text spec
+// (diagrams/specs/closed_loop.yaml): the same graph and the same simulation, byte for byte.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "diagrams/block_library.h"
+#include "diagrams/walk_loop.h"
+#include "systems/framework/diagram_spec.h"
+#include "systems/framework/graphviz.h"
+#include "systems/framework/simulator.h"
+
+namespace braver {
+namespace {
+
+std::string Csv(const Diagram& d, const LogSink& log, double t, const std::string& name) {
+  Simulator sim(d);
+  sim.AdvanceTo(t);
+  const std::string path = ::testing::TempDir() + "/" + name;
+  log.WriteCsv(sim.context().Of(log), path);
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(ClosedLoopSpec, SameGraphAndSameRunAsTheCppWiring) {
+  WalkOptions o;  // defaults: 0.05 m/s, no disturbance, 30 s log
+  WalkLoop code = BuildWalkLoop(o);
+  auto spec = BuildDiagramFromSpecFile(std::string(BRAVER_SOURCE_DIR) + "/diagrams/specs/closed_loop.yaml", MakeBlockLibrary());
+  EXPECT_EQ(ToDot(*spec), ToDot(*code.diagram));
+  const auto& spec_log = static_cast<const LogSink&>(*spec->FindChild("log"));
+  const std::string a = Csv(*code.diagram, *code.log, 3.0, "cl_code.csv");
+  const std::string b = Csv(*spec, spec_log, 3.0, "cl_spec.csv");
+  EXPECT_GT(a.size(), 100000u);
+  EXPECT_EQ(a, b);
+}
+
+}  // namespace
+}  // namespace braver
