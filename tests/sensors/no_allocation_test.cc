@@ -1,0 +1,110 @@
+// Ticking the sensor blocks (with noise and quantization) and logging their samples allocates
+// nothing on the heap: global operator new is replaced in this test binary and counted around
+// AdvanceTo.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include <Eigen/Geometry>
+
+#include "systems/framework/diagram_builder.h"
+#include "systems/framework/log_sink.h"
+#include "systems/framework/simulator.h"
+#include "systems/sensors/imu_model.h"
+#include "systems/sensors/joint_encoders.h"
+
+namespace {
+long g_allocations = 0;
+}
+
+// The replaced operators below pair malloc with free; GCC cannot see that and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  ++g_allocations;
+  const std::size_t al = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+
+namespace braver {
+namespace {
+
+// A tumbling, accelerating torso and a moving joint state, as functions of time.
+class MotionSource final : public System {
+ public:
+  MotionSource() : System("motion") {
+    torso_ = DeclareOutput<TorsoMotion>("torso", "", &MotionSource::CalcTorso, {});
+    state_ = DeclareOutput<RobotState>("state", "", &MotionSource::CalcState, {});
+  }
+  OutputPort<TorsoMotion> torso() const { return torso_; }
+  OutputPort<RobotState> state() const { return state_; }
+
+ private:
+  void CalcTorso(const Context& c, TorsoMotion* m) const {
+    const double t = c.time();
+    m->rotation = Eigen::AngleAxisd(t, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    m->angular_velocity = Eigen::Vector3d(1, 2, 3).normalized();
+    m->linear_acceleration = Eigen::Vector3d(std::sin(t), std::cos(t), 0.0);
+  }
+  void CalcState(const Context& c, RobotState* s) const {
+    for (int i = 0; i < 6; ++i) {
+      s->q[7 + i] = std::sin(c.time() + i);
+      s->v[6 + i] = std::cos(c.time() + i);
+    }
+  }
+  OutputPort<TorsoMotion> torso_;
+  OutputPort<RobotState> state_;
+};
+
+TEST(Sensors, TicksAllocateNothing) {
+  ImuConfig ic;
+  ic.gyro_noise_stddev.setConstant(0.1);
+  ic.accel_noise_stddev.setConstant(0.2);
+  ic.gyro_bias.setConstant(0.01);
+  ic.seed = 1;
+  JointEncodersConfig ec;
+  ec.position_noise_stddev.setConstant(1e-3);
+  ec.velocity_noise_stddev.setConstant(0.05);
+  ec.counts_per_revolution = 4096;
+  ec.seed = 2;
+  DiagramBuilder b("sensors");
+  auto& src = b.Add<MotionSource>();
+  auto& imu = b.Add<ImuModel>("imu", ic);
+  auto& enc = b.Add<JointEncoders>("encoders", ec);
+  auto& log = b.Add<LogSink>("log", 0.002, 2.0);
+  std::vector<std::string> imu_cols, enc_cols;
+  for (int i = 0; i < 10; ++i) imu_cols.push_back("imu" + std::to_string(i));
+  for (int i = 0; i < 12; ++i) enc_cols.push_back("enc" + std::to_string(i));
+  b.Connect(src.torso(), imu.torso());
+  b.Connect(src.state(), enc.state());
+  b.Connect(imu.sample(), log.AddChannel<ImuSample>("imu", imu_cols));
+  b.Connect(enc.sample(), log.AddChannel<JointSample>("encoders", enc_cols));
+  auto diagram = b.Build();
+  Simulator sim(*diagram);
+  sim.AdvanceTo(0.01);  // Initialize and a first few ticks
+  const long before = g_allocations;
+  sim.AdvanceTo(1.0);
+  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_GT(log.num_rows(sim.context().Of(log)), 490);
+}
+
+}  // namespace
+}  // namespace braver
