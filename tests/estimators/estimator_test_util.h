@@ -73,6 +73,11 @@ class JointPd final : public System {
     state_ = DeclareInput<RobotState>("state");
     tau_ = DeclareOutput<V6>("tau", "N m", &JointPd::Calc, {state_.index});
   }
+  // q_d(t) = target(t), q_d_dot = 0.
+  JointPd(std::string name, std::function<V6(double)> target, double kp, double kd)
+      : JointPd(std::move(name), V6(V6::Zero()), kp, kd) {
+    target_ = std::move(target);
+  }
   InputPort<RobotState> state() const { return state_; }
   OutputPort<V6> tau() const { return tau_; }
 
@@ -80,48 +85,53 @@ class JointPd final : public System {
   void Calc(const Context& ctx, V6* out) const {
     const RobotState& x = ctx.input(state_);
     const double w = 2.0 * M_PI * f_;
-    const V6 qd = q0_ + amp_ * std::sin(w * ctx.time());
-    const V6 qd_dot = amp_ * w * std::cos(w * ctx.time());
+    const V6 qd = target_ ? target_(ctx.time()) : V6(q0_ + amp_ * std::sin(w * ctx.time()));
+    const V6 qd_dot = target_ ? V6::Zero() : V6(amp_ * w * std::cos(w * ctx.time()));
     *out = (kp_ * (qd - x.q.tail<6>()) + kd_ * (qd_dot - x.v.tail<6>())).cwiseMax(-40.0).cwiseMin(40.0);
   }
   V6 q0_, amp_;
   double f_, kp_, kd_;
+  std::function<V6(double)> target_;
   InputPort<RobotState> state_;
   OutputPort<V6> tau_;
 };
 
 // The IMU reading an ideal IMU at the torso origin gives: f = R' (a - g), omega_b = R' omega,
-// R; optionally with white gyro noise N(0, gyro_stddev^2) per axis (seeded, drawn in Update).
+// R; optionally with white gyro and accelerometer noise N(0, stddev^2) per axis (seeded, drawn
+// in Update).
 class ExactImu final : public System {
  public:
-  ExactImu(std::string name, double gyro_stddev = 0.0, unsigned seed = 1)
-      : System(std::move(name)), stddev_(gyro_stddev), seed_(seed) {
+  ExactImu(std::string name, double gyro_stddev = 0.0, double accel_stddev = 0.0, unsigned seed = 1)
+      : System(std::move(name)), stddev_(gyro_stddev), accel_stddev_(accel_stddev), seed_(seed) {
     DeclarePeriod(kDt);
     torso_ = DeclareInput<TorsoMotion>("torso");
     imu_ = DeclareOutput<ImuReading>("imu", "", &ExactImu::Calc, {torso_.index});
-    noise_ = DeclareState<Noise>("noise", [seed] { return Noise{std::mt19937(seed), V3::Zero()}; });
+    noise_ = DeclareState<Noise>("noise", [seed] { return Noise{std::mt19937(seed), V3::Zero(), V3::Zero()}; });
   }
   InputPort<TorsoMotion> torso() const { return torso_; }
   OutputPort<ImuReading> imu() const { return imu_; }
-  void Initialize(Context& ctx) const override { ctx.mutable_state(noise_) = Noise{std::mt19937(seed_), V3::Zero()}; }
+  void Initialize(Context& ctx) const override {
+    ctx.mutable_state(noise_) = Noise{std::mt19937(seed_), V3::Zero(), V3::Zero()};
+  }
   void Update(Context& ctx) const override {
     Noise& n = ctx.mutable_state(noise_);
     std::normal_distribution<double> d(0.0, 1.0);
     for (int i = 0; i < 3; ++i) n.gyro[i] = stddev_ * d(n.gen);
+    for (int i = 0; i < 3; ++i) n.accel[i] = accel_stddev_ * d(n.gen);
   }
 
  private:
   struct Noise {
     std::mt19937 gen;
-    V3 gyro;
+    V3 gyro, accel;
   };
   void Calc(const Context& ctx, ImuReading* out) const {
     const TorsoMotion& t = ctx.input(torso_);
     out->rotation = t.rotation;
-    out->specific_force = t.rotation.transpose() * (t.linear_acceleration - V3(0, 0, -kG));
+    out->specific_force = t.rotation.transpose() * (t.linear_acceleration - V3(0, 0, -kG)) + ctx.state(noise_).accel;
     out->angular_rate = t.rotation.transpose() * t.angular_velocity + ctx.state(noise_).gyro;
   }
-  double stddev_;
+  double stddev_, accel_stddev_;
   unsigned seed_;
   InputPort<TorsoMotion> torso_;
   OutputPort<ImuReading> imu_;
