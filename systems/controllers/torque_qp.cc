@@ -126,6 +126,7 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
     ++sw;
   }
   Eigen::VectorXd& x = w.x[mask];
+  w.last_mask = mask;
   if (w.solver[mask]->Solve(qp, &x) != QpStatus::kSolved) {
     ++out->qp_failures;
     return;
@@ -140,6 +141,11 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
     return;
   }
   out->tau = tau;
+}
+
+const QpProblem* TorqueQp::last_problem(const Context& ctx) const {
+  const Work& w = ctx.scratch(work_);
+  return w.last_mask ? &w.problem[w.last_mask] : nullptr;
 }
 
 void TorqueQp::Update(Context& ctx) const { ctx.mutable_state(last_) = ctx.output(command_); }

@@ -50,12 +50,15 @@ class TorqueQp final : public System {
   InputPort<Vector12d> qdd() const { return qdd_; }
   OutputPort<JointCommand> command() const { return command_; }
   void Update(Context& ctx) const override;
+  // The QP of the last computed command in `ctx` (for benchmarks and checks), or nullptr.
+  const QpProblem* last_problem(const Context& ctx) const;
 
  private:
   struct Work {
     QpProblem problem[4];
     std::unique_ptr<QpSolver> solver[4];
     Eigen::VectorXd x[4];
+    int last_mask = 0;
   };
   void CalcCommand(const Context& ctx, JointCommand* out) const;
 

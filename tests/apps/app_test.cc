@@ -10,7 +10,7 @@
 namespace braver {
 namespace {
 
-int Run(std::vector<std::string> args) {
+int RunBraver(std::vector<std::string> args) {
   args.insert(args.begin(), "braver");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -19,27 +19,27 @@ int Run(std::vector<std::string> args) {
 
 TEST(App, UnknownNamesExitWithStatus2AndListTheValidOnes) {
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"nosuch"}), 2);
+  EXPECT_EQ(RunBraver({"nosuch"}), 2);
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("valid commands: demo, run, graph"));
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"graph", "nosuch", "-o", "/tmp/x.svg"}), 2);
+  EXPECT_EQ(RunBraver({"graph", "nosuch", "-o", "/tmp/x.svg"}), 2);
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("valid names: demo"));
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"run", "nosuch"}), 2);
+  EXPECT_EQ(RunBraver({"run", "nosuch"}), 2);
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("valid scenarios: filter-demo"));
 }
 
 TEST(App, HelpListsEverySubcommand) {
   testing::internal::CaptureStdout();
-  EXPECT_EQ(Run({"--help"}), 0);
+  EXPECT_EQ(RunBraver({"--help"}), 0);
   const std::string out = testing::internal::GetCapturedStdout();
   for (const char* c : {"demo", "run", "graph", "blocks", "test", "bench"}) EXPECT_THAT(out, testing::HasSubstr(c));
 }
 
 TEST(App, UnwritableOutputsAreClearErrors) {
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"graph", "demo", "-o", "/nonexistent/dir/demo.svg"}), 2);
-  EXPECT_EQ(Run({"run", "filter-demo", "--out", "/proc/nope"}), 2);
+  EXPECT_EQ(RunBraver({"graph", "demo", "-o", "/nonexistent/dir/demo.svg"}), 2);
+  EXPECT_EQ(RunBraver({"run", "filter-demo", "--out", "/proc/nope"}), 2);
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("cannot create the output folder '/proc/nope'"));
 }
 
@@ -49,7 +49,7 @@ TEST(App, GraphWritesSvgPngAndDot) {
   testing::internal::CaptureStdout();
   for (const char* ext : {"svg", "png", "dot"}) {
     const std::string path = dir + "/demo." + ext;
-    EXPECT_EQ(Run({"graph", "demo", "-o", path}), 0);
+    EXPECT_EQ(RunBraver({"graph", "demo", "-o", path}), 0);
     EXPECT_GT(std::filesystem::file_size(path), 100u);
   }
   testing::internal::GetCapturedStdout();
@@ -59,7 +59,7 @@ TEST(App, FilterDemoWritesItsLog) {
   const std::string dir = testing::TempDir() + "/app_filter_demo";
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"run", "filter-demo", "--out", dir, "--seed", "3", "--duration", "1"}), 0);
+  EXPECT_EQ(RunBraver({"run", "filter-demo", "--out", dir, "--seed", "3", "--duration", "1"}), 0);
   testing::internal::GetCapturedStdout();
   testing::internal::GetCapturedStderr();
   std::ifstream f(dir + "/log.csv");
@@ -70,8 +70,8 @@ TEST(App, FilterDemoWritesItsLog) {
 
 TEST(App, BadOptionValuesExitWith2) {
   testing::internal::CaptureStderr();
-  EXPECT_EQ(Run({"run", "filter-demo", "--duration", "-1"}), 2);
-  EXPECT_EQ(Run({"run", "filter-demo", "--seed", "abc"}), 2);
+  EXPECT_EQ(RunBraver({"run", "filter-demo", "--duration", "-1"}), 2);
+  EXPECT_EQ(RunBraver({"run", "filter-demo", "--seed", "abc"}), 2);
   testing::internal::GetCapturedStderr();
 }
 
