@@ -1,0 +1,148 @@
+// The walking controller's cost (issue 4):
+//   BM_ControllerTick: one 500 Hz controller tick (robot model, gait, foot placement, swing,
+//     trunk planner QP, whole-body planner, KinWBC, torque QP, joint feedback) on states recorded
+//     from a walking run; counters median_us and p99_us over all ticks timed.
+//   BM_TorqueQp/dense and /ipopt: the same recorded torque QPs (eq. 29) solved by each backend;
+//     BM_TorqueQpRatio reports ipopt_over_dense measured in one run.
+//   BM_ClosedLoop: realtime_factor of the whole walking loop (plant included), 5 s walks.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include "diagrams/state_replay.h"
+#include "diagrams/walk_loop.h"
+#include "diagrams/walk_run.h"
+#include "solvers/dense_qp_solver.h"
+#include "solvers/ipopt_qp_solver.h"
+#include "systems/controllers/torque_qp.h"
+#include "systems/framework/diagram_builder.h"
+#include "systems/framework/simulator.h"
+
+namespace braver {
+
+const std::vector<RobotState>& States() {
+  static const std::vector<RobotState> s = RecordWalkStates(WalkOptions{}, 6.0);
+  return s;
+}
+
+struct Replay {
+  std::unique_ptr<Diagram> diagram;
+  const TorqueQp* tqp = nullptr;
+};
+
+Replay BuildReplay() {
+  const RobotModel model(UrdfModel::BraverUrdfPath());
+  DiagramBuilder b("replay");
+  auto& replay = b.Add<StateReplay>("replay", States(), 2e-3);
+  auto& controller = b.Add(BuildWalkingController(model, ControllerConfig{}, "dense"));
+  b.Connect(replay.state(), controller.GetInput<RobotState>("state"));
+  Replay r;
+  r.tqp = static_cast<const TorqueQp*>(static_cast<const Diagram&>(controller).FindChild("torque_qp"));
+  r.diagram = b.Build();
+  return r;
+}
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+void BM_ControllerTick(benchmark::State& state) {
+  Replay r = BuildReplay();
+  Simulator sim(*r.diagram);
+  sim.AdvanceTo(1.0);  // warm-up
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  double t = sim.time();
+  for (auto _ : state) {
+    t += 2e-3;
+    const auto a = std::chrono::steady_clock::now();
+    sim.AdvanceTo(t);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+  }
+  state.counters["median_us"] = Percentile(us, 0.5);
+  state.counters["p99_us"] = Percentile(us, 0.99);
+}
+
+// Torque QPs recorded from the controller running on the walking states.
+const std::vector<QpProblem>& Problems() {
+  static const std::vector<QpProblem> problems = [] {
+    std::vector<QpProblem> p;
+    Replay r = BuildReplay();
+    Simulator sim(*r.diagram);
+    for (int k = 1; k <= 600; ++k) {
+      sim.AdvanceTo(k * 2e-3);
+      const Context& c = sim.context().Of(*r.tqp);
+      if (k > 150 && k % 3 == 0)
+        if (const QpProblem* q = r.tqp->last_problem(c)) p.push_back(*q);
+    }
+    return p;
+  }();
+  return problems;
+}
+
+void BM_TorqueQp(benchmark::State& state, bool ipopt) {
+  std::unique_ptr<QpSolver> solver;
+  if (ipopt) {
+    solver = std::make_unique<IpoptQpSolver>();
+  } else {
+    solver = std::make_unique<DenseQpSolver>();
+  }
+  const auto& problems = Problems();
+  Eigen::VectorXd x;
+  size_t k = 0, failures = 0;
+  for (auto _ : state) {
+    if (solver->Solve(problems[k++ % problems.size()], &x) != QpStatus::kSolved) ++failures;
+  }
+  state.counters["problems"] = static_cast<double>(problems.size());
+  state.counters["failures"] = static_cast<double>(failures);
+}
+
+void BM_TorqueQpRatio(benchmark::State& state) {
+  const auto& problems = Problems();
+  DenseQpSolver dense;
+  IpoptQpSolver ipopt;
+  Eigen::VectorXd x;
+  double t_dense = 0, t_ipopt = 0;
+  for (auto _ : state) {
+    for (const auto& p : problems) {
+      auto a = std::chrono::steady_clock::now();
+      dense.Solve(p, &x);
+      auto b = std::chrono::steady_clock::now();
+      ipopt.Solve(p, &x);
+      auto c = std::chrono::steady_clock::now();
+      t_dense += std::chrono::duration<double>(b - a).count();
+      t_ipopt += std::chrono::duration<double>(c - b).count();
+    }
+  }
+  state.counters["dense_us"] = 1e6 * t_dense / (state.iterations() * problems.size());
+  state.counters["ipopt_us"] = 1e6 * t_ipopt / (state.iterations() * problems.size());
+  state.counters["ipopt_over_dense"] = t_ipopt / t_dense;
+}
+
+void BM_ClosedLoop(benchmark::State& state) {
+  WalkOptions o;
+  o.duration_s = 5.0;
+  double rtf = 0;
+  for (auto _ : state) {
+    const WalkResult r = RunWalk(o);
+    rtf = r.summary.realtime_factor;
+    benchmark::DoNotOptimize(r.summary.mean_speed_x);
+  }
+  state.counters["realtime_factor"] = rtf;
+}
+
+}  // namespace braver
+
+using braver::BM_ClosedLoop;
+using braver::BM_ControllerTick;
+using braver::BM_TorqueQp;
+using braver::BM_TorqueQpRatio;
+BENCHMARK(BM_ControllerTick)->Iterations(2500)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TorqueQp, dense, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, true)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
+BENCHMARK(BM_TorqueQpRatio)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoop)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
