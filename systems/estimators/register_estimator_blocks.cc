@@ -1,0 +1,83 @@
+#include "systems/estimators/register_estimator_blocks.h"
+
+#include <memory>
+
+#include "systems/estimators/angular_acceleration_kf.h"
+#include "systems/estimators/com_force_estimator.h"
+#include "systems/estimators/com_torque_estimator.h"
+#include "systems/estimators/interaction_force_estimator.h"
+#include "systems/estimators/momentum_observer.h"
+#include "systems/estimators/wrench_mux.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+// Constructs B; a parameter error from its constructor gets the spec location in front.
+template <class B, class... A>
+std::unique_ptr<System> Construct(const Params& p, A&&... args) {
+  try {
+    return std::make_unique<B>(std::forward<A>(args)...);
+  } catch (const InputError& e) {
+    throw InputError(p.where() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void RegisterEstimatorBlocks(BlockRegistry& r) {
+  r.Register("InteractionForceEstimator",
+             "ground reaction forces from joint torques and motion: GM observer on the joint rows, (S J')^-1 (eqs. 2-7)",
+             [](const std::string& name, const Params& p) {
+               InteractionForceEstimatorConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.cutoff_hz = p.GetDouble("cutoff_hz", c.cutoff_hz);
+               c.max_condition = p.GetDouble("max_condition", c.max_condition);
+               return Construct<InteractionForceEstimator>(p, name, c);
+             });
+  r.Register("ComForceEstimator", "external force at the CoM from the IMU acceleration (eqs. 8, 10)",
+             [](const std::string& name, const Params& p) {
+               ComForceEstimatorConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.cutoff_hz = p.GetDouble("cutoff_hz", c.cutoff_hz);
+               c.leg_motion_correction = p.GetBool("leg_motion_correction", c.leg_motion_correction);
+               c.gravity = p.GetDouble("gravity", c.gravity);
+               return Construct<ComForceEstimator>(p, name, c);
+             });
+  r.Register("AngularAccelerationKf", "Kalman filter on (phi, omega, omega_dot) from the IMU (eqs. 11-16)",
+             [](const std::string& name, const Params& p) {
+               AngularAccelerationKfConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.max_angular_jerk = p.GetDouble("max_angular_jerk", c.max_angular_jerk);
+               c.attitude_noise = p.GetDouble("attitude_noise", c.attitude_noise);
+               c.gyro_noise = p.GetDouble("gyro_noise", c.gyro_noise);
+               c.phi_process_noise = p.GetDouble("phi_process_noise", c.phi_process_noise);
+               c.omega_process_noise = p.GetDouble("omega_process_noise", c.omega_process_noise);
+               c.omega_dot_process_noise = p.GetDouble("omega_dot_process_noise", c.omega_dot_process_noise);
+               c.initial_omega_dot_stddev = p.GetDouble("initial_omega_dot_stddev", c.initial_omega_dot_stddev);
+               return Construct<AngularAccelerationKf>(p, name, c);
+             });
+  r.Register("ComTorqueEstimator", "external torque about the CoM from d/dt(I omega) and the foot forces (eqs. 9, 17)",
+             [](const std::string& name, const Params& p) {
+               ComTorqueEstimatorConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.cutoff_hz = p.GetDouble("cutoff_hz", c.cutoff_hz);
+               c.leg_motion_correction = p.GetBool("leg_motion_correction", c.leg_motion_correction);
+               return Construct<ComTorqueEstimator>(p, name, c);
+             });
+  r.Register("MomentumObserver", "GM baseline: first-order centroidal momentum observer of the CoM wrench",
+             [](const std::string& name, const Params& p) {
+               MomentumObserverConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.cutoff_hz = p.GetDouble("cutoff_hz", c.cutoff_hz);
+               c.angular_cutoff_hz = p.GetDouble("angular_cutoff_hz", c.angular_cutoff_hz);
+               c.gravity = p.GetDouble("gravity", c.gravity);
+               c.exact_discrete_pole = p.GetBool("exact_discrete_pole", c.exact_discrete_pole);
+               return Construct<MomentumObserver>(p, name, c);
+             });
+  r.Register("WrenchMux", "joins force and torque into a wrench [f; tau]", [](const std::string& name, const Params& p) {
+    return Construct<WrenchMux>(p, name, p.GetDouble("period", 0.0));
+  });
+}
+
+}  // namespace braver
