@@ -1,1 +1,1 @@
-braver_library(braver_diagrams braver_framework braver_primitives braver_sensors braver_controllers braver_plants braver_solvers)
+braver_library(braver_diagrams braver_framework braver_primitives braver_sensors braver_controllers braver_estimators braver_plants braver_solvers)
