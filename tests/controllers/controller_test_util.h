@@ -57,13 +57,14 @@ inline Vector6d NominalJoints() { return (Vector6d() << 0.0, -0.7, 1.3, 0.0, -0.
 // A state: torso at `base_xy`, orientation `quat`, joints `joints`, its origin at the height that
 // puts the lower foot sphere on the ground (z = radius); velocities v.
 inline RobotState MakeState(const Vector6d& joints, const Eigen::Quaterniond& quat = Eigen::Quaterniond::Identity(),
-                            const Vector12d& v = Vector12d::Zero(), const Eigen::Vector2d& base_xy = Eigen::Vector2d::Zero()) {
+                            const Vector12d& v = Vector12d::Zero(),
+                            const Eigen::Vector2d& base_xy = Eigen::Vector2d::Zero()) {
   RobotState s;
   s.q.head<3>() << base_xy.x(), base_xy.y(), 0.0;
   s.q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
   s.q.tail<6>() = joints;
   s.v = v;
-  RobotModel m(BraverUrdf());
+  static RobotModel m(BraverUrdf());  // scratch model (tests are single-threaded)
   const Eigen::VectorXd q = s.q, vv = s.v;
   m.Update(q, vv);
   s.q(2) = kFootRadius - std::min(m.foot_position(0).z(), m.foot_position(1).z());

@@ -138,13 +138,14 @@ TEST(FootPlacement, StepsAreClamped) {
     int leg;
     double fwd, lat;  // expected offsets from the predicted CoM (heading frame), m
   };
-  // Forward: step.x = 0.11 vx + 0.08 vx. Lateral for the right leg: -0.12 + 0.19 vy.
+  // Forward: step.x = (T_st / 2 + k_v) vx = (0.11 + k_v) vx. Lateral for the right leg:
+  // -0.12 + (0.11 + k_v) vy. Each case is far beyond its clamp for any k_v in [0, 0.3].
   const Case cases[] = {
-      {Vector3d(3.0, 0.0, 0), kRight, 0.20, -0.12},    // too long forward: max_step
-      {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, 0.12},    // too long backward
-      {Vector3d(0.0, 2.0, 0), kRight, 0.0, -0.05},     // would cross under the CoM: min_width
-      {Vector3d(0.0, -2.0, 0), kLeft, 0.0, 0.05},      // left foot likewise
-      {Vector3d(0.0, -3.0, 0), kRight, 0.0, -0.30},    // too wide: max_width
+      {Vector3d(3.0, 0.0, 0), kRight, 0.20, -0.12},  // too long forward: max_step
+      {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, 0.12},  // too long backward
+      {Vector3d(0.0, 2.0, 0), kRight, 0.0, -0.05},   // would cross under the CoM: min_width
+      {Vector3d(0.0, -2.0, 0), kLeft, 0.0, 0.05},    // left foot likewise
+      {Vector3d(0.0, -3.0, 0), kRight, 0.0, -0.30},  // too wide: max_width
       {Vector3d(0.0, 3.0, 0), kLeft, 0.0, 0.30},
   };
   for (const double yaw : {0.0, 1.2}) {
@@ -201,8 +202,9 @@ TEST(FootPlacement, TargetIsFrozenAfterFreezeAfter) {
   h.state = Translating(Vector3d(0.3, 0.0, 0.0));
   h.Swing(kRight, 0.84);
   const Vector3d before = h.Step().touchdown[kRight];
-  EXPECT_LT((before - Expected(c, h.model.com_position(), Vector3d(0.3, 0, 0), Vector3d::Zero(), kRight, 0.84, 0.0)).norm(),
-            1e-12);
+  EXPECT_LT(
+      (before - Expected(c, h.model.com_position(), Vector3d(0.3, 0, 0), Vector3d::Zero(), kRight, 0.84, 0.0)).norm(),
+      1e-12);
   // After it the target holds whatever the state does.
   for (double s : {0.86, 0.9, 0.95, 0.99}) {
     h.state = Translating(Vector3d(-0.4, 0.3, 0.0), 0.0, Vector2d(0.05, 0.02));
@@ -223,7 +225,8 @@ TEST(FootPlacement, IntegralOfTheVelocityError) {
   h.Swing(kRight, 0.3, true);
   const FootTargets& t = h.Step();  // + the update at 98 ms: 50 updates
   const Vector2d integral = 50 * kPeriod * (vel - vd).head<2>();
-  EXPECT_LT((t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, integral)).norm(), 1e-12)
+  EXPECT_LT((t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, integral)).norm(),
+            1e-12)
       << t.touchdown[kRight].transpose();
   // Clamped: after long enough the integral saturates at +-max_integral per axis.
   for (int k = 0; k < 4000; ++k) h.Step();

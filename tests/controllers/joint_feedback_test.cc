@@ -70,7 +70,8 @@ struct Harness {
       const Eigen::Vector3d kd = gait.stance[i] ? config.kd_stance : config.kd_swing;
       for (int j = 0; j < 3; ++j) {
         const int k = 3 * i + j;
-        tau(k) = command.tau(k) + kp(j) * (reference.q(k) - state.q(7 + k)) + kd(j) * (reference.qd(k) - state.v(6 + k));
+        tau(k) =
+            command.tau(k) + kp(j) * (reference.q(k) - state.q(7 + k)) + kd(j) * (reference.qd(k) - state.v(6 + k));
       }
     }
     return tau;

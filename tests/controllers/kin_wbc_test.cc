@@ -136,7 +136,8 @@ TEST(KinWbc, DoubleSupportCorrectionRemovesTheErrorsToFirstOrder) {
     RobotModel m2(test::BraverUrdf());
     test::UpdateModel(&m2, moved);
     const double before = e_c.norm() + e_R.norm();
-    const double after = (h.body.com - m2.com_position()).norm() + RotError(h.body.rotation, m2.torso_rotation()).norm();
+    const double after =
+        (h.body.com - m2.com_position()).norm() + RotError(h.body.rotation, m2.torso_rotation()).norm();
     for (int i = 0; i < 2; ++i) EXPECT_LT((m2.foot_position(i) - h.model.foot_position(i)).norm(), 0.05 * dq.norm());
     EXPECT_LT(after, 0.05 * before);
     residual[k] = after;

@@ -50,7 +50,8 @@ TEST(SwingTrajectory, ApexAtHalfSwing) {
     for (double s = 0.0; s <= 1.0; s += 0.01) EXPECT_LE(Eval(p0, p1, kH, s, kT).p.z(), mid.p.z() + 1e-15);
   }
   // h = 0 and equal heights: a flat curve.
-  for (double s = 0.0; s <= 1.0; s += 0.05) EXPECT_NEAR(Eval(kP0, Vector3d(0.2, 0.1, kP0.z()), 0.0, s, kT).p.z(), kP0.z(), 1e-15);
+  for (double s = 0.0; s <= 1.0; s += 0.05)
+    EXPECT_NEAR(Eval(kP0, Vector3d(0.2, 0.1, kP0.z()), 0.0, s, kT).p.z(), kP0.z(), 1e-15);
 }
 
 // v and a are the time derivatives of p and v (t = s T): central differences in t.

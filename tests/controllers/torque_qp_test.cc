@@ -160,8 +160,8 @@ void CheckDynamics(const Harness& h, const char* what) {
   const VectorXd gen = M * qdd + h.model.bias_forces() - J.transpose() * F;
   const double scale = (M * qdd).norm() + h.model.bias_forces().norm() + F.norm();
   EXPECT_LT(gen.head(6).norm(), 1e-8 * scale) << what << ": floating-base rows " << gen.head(6).transpose();
-  EXPECT_LT((gen.tail(6) - h.Command().tau).norm(), 1e-8 * scale) << what << ": tau " << h.Command().tau.transpose()
-                                                                   << " vs " << gen.tail(6).transpose();
+  EXPECT_LT((gen.tail(6) - h.Command().tau).norm(), 1e-8 * scale)
+      << what << ": tau " << h.Command().tau.transpose() << " vs " << gen.tail(6).transpose();
   EXPECT_LT((eps - (J * qdd + Jdv)).norm(), 1e-8 * (1.0 + eps.norm())) << what << ": eps";
   for (int k = 0; k < ns; ++k) {
     const Vector3d f = F.segment<3>(3 * k);
@@ -185,14 +185,15 @@ TEST(TorqueQp, ConsistentPlanNeedsNoCorrection) {
     const JointCommand& cmd = h.Step();
     ASSERT_GE(h.log.solves, 1);
     EXPECT_EQ(cmd.qp_failures, 0);
-    EXPECT_LT(h.log.x.norm(), 1e-6 * (h.qdd.norm() + h.plan.forces.norm())) << "swing " << swing << ": correction "
-                                                                            << h.log.x.transpose();
+    EXPECT_LT(h.log.x.norm(), 1e-6 * (h.qdd.norm() + h.plan.forces.norm()))
+        << "swing " << swing << ": correction " << h.log.x.transpose();
     MatrixXd J;
     VectorXd Jdv, F;
     h.Stance(&J, &Jdv, &F);
     const VectorXd gen = h.model.mass_matrix() * h.qdd + h.model.bias_forces() - J.transpose() * F;
     ASSERT_LT(gen.head(6).norm(), 1e-9 * gen.norm());  // the test's own consistency
-    EXPECT_LT((cmd.tau - gen.tail(6)).norm(), 1e-6 * gen.norm()) << cmd.tau.transpose() << " vs " << gen.tail(6).transpose();
+    EXPECT_LT((cmd.tau - gen.tail(6)).norm(), 1e-6 * gen.norm())
+        << cmd.tau.transpose() << " vs " << gen.tail(6).transpose();
     CheckDynamics(h, "consistent");
   }
 }

@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "systems/controllers/gait_scheduler.h"
@@ -25,24 +26,27 @@ constexpr int kLeft = 0, kRight = 1;
 
 // Joints with both hips offset by `dhip` so that the CoM is above the line between the feet.
 Vector6d BalancedJoints() {
-  RobotModel m(test::BraverUrdf());
-  auto offset = [&](double d) {
+  static const Vector6d cached = [] {
+    RobotModel m(test::BraverUrdf());
+    auto offset = [&](double d) {
+      Vector6d j = test::NominalJoints();
+      j(1) += d;
+      j(4) += d;
+      test::UpdateModel(&m, test::MakeState(j));
+      return 0.5 * (m.foot_position(0).x() + m.foot_position(1).x()) - m.com_position().x();
+    };
+    double lo = -0.3, hi = 0.3;
+    const bool lo_sign = offset(lo) > 0;
+    for (int k = 0; k < 60; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      ((offset(mid) > 0) == lo_sign ? lo : hi) = mid;
+    }
     Vector6d j = test::NominalJoints();
-    j(1) += d;
-    j(4) += d;
-    test::UpdateModel(&m, test::MakeState(j));
-    return 0.5 * (m.foot_position(0).x() + m.foot_position(1).x()) - m.com_position().x();
-  };
-  double lo = -0.3, hi = 0.3;
-  const bool lo_sign = offset(lo) > 0;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    ((offset(mid) > 0) == lo_sign ? lo : hi) = mid;
-  }
-  Vector6d j = test::NominalJoints();
-  j(1) += 0.5 * (lo + hi);
-  j(4) += 0.5 * (lo + hi);
-  return j;
+    j(1) += 0.5 * (lo + hi);
+    j(4) += 0.5 * (lo + hi);
+    return j;
+  }();
+  return cached;
 }
 
 struct Harness {
@@ -130,7 +134,7 @@ TEST(TrunkPlanner, GravityCompensationAtRest) {
 //   W^d = [m (Kp_c (c^d - c) + Kd_c (c_dot^d - c_dot)) + m g ; I_c (Kp_R e_R - Kd_R omega + Kd_R omega^d)].
 TEST(TrunkPlanner, DesiredWrenchOfEq21) {
   Vector12d v = Vector12d::Zero();
-  v.head<3>() << 0.1, -0.2, 0.05;      // omega, world
+  v.head<3>() << 0.1, -0.2, 0.05;       // omega, world
   v.segment<3>(3) << 0.1, 0.02, -0.05;  // torso origin velocity
   v.tail<6>() << 0.3, -0.2, 0.1, 0.0, 0.4, -0.3;
   const double roll = 0.05, pitch = -0.03, yaw = 0.4;
@@ -144,14 +148,14 @@ TEST(TrunkPlanner, DesiredWrenchOfEq21) {
   h.Step();                     // yaw^d = initial yaw + 0.2 rad/s * one period
   const double mass = m.total_mass();
   const Vector3d cd = m.com_velocity();
-  Vector3d f = mass * (c.kp_com.cwiseProduct(Vector3d(0, 0, 0.01)) +
-                       c.kd_com.cwiseProduct(Vector3d(0.3, -0.1, 0.0) - cd));
+  Vector3d f =
+      mass * (c.kp_com.cwiseProduct(Vector3d(0, 0, 0.01)) + c.kd_com.cwiseProduct(Vector3d(0.3, -0.1, 0.0) - cd));
   f.z() += mass * kG;
   const Matrix3d Rd = Eigen::AngleAxisd(yaw + 0.2 * kPeriod, Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::AngleAxisd err(Matrix3d(Rd * m.torso_rotation().transpose()));
   const Vector3d e_R = err.angle() * err.axis();
-  const Vector3d tau = m.centroidal_inertia() *
-                       (c.kp_rot.cwiseProduct(e_R) + c.kd_rot.cwiseProduct(Vector3d(0, 0, 0.2) - v.head<3>()));
+  const Vector3d tau =
+      m.centroidal_inertia() * (c.kp_rot.cwiseProduct(e_R) + c.kd_rot.cwiseProduct(Vector3d(0, 0, 0.2) - v.head<3>()));
   const Vector6d& Wd = h.Plan().wrench_desired;
   EXPECT_LT((Wd.head<3>() - f).norm(), 1e-9) << Wd.head<3>().transpose() << " vs " << f.transpose();
   EXPECT_LT((Wd.tail<3>() - tau).norm(), 1e-9) << Wd.tail<3>().transpose() << " vs " << tau.transpose();
@@ -366,6 +370,35 @@ TEST(TrunkPlanner, NoForceJumpAtTheFirstLiftoff) {
     }
   }
   EXPECT_GE(liftoffs, 4);
+}
+
+// A non-finite disturbance estimate (W_ext) makes the QP invalid: the last good plan is kept and
+// the failure counted; the plan stays finite.
+TEST(TrunkPlanner, NonFiniteDisturbanceKeepsTheLastPlan) {
+  Harness h(test::MakeState(BalancedJoints()));
+  const Vector6d good = h.Step().forces;
+  h.w_ext(1) = std::numeric_limits<double>::quiet_NaN();
+  const ContactPlan& p = h.Step();
+  EXPECT_TRUE(p.forces.allFinite());
+  EXPECT_TRUE(p.wrench.allFinite());
+  EXPECT_EQ(p.forces, good);
+  EXPECT_GE(p.qp_failures, 1);
+}
+
+// BUG (corner case): when the solve fails at the tick a foot lifts off, the kept plan is the
+// double-support one, so the swing leg is handed a force (contradicting "swing feet carry no
+// force", and W*_com,d then includes it). Fix: on failure keep mem.last but zero the forces of
+// the legs that are not in stance and recompute wrench = A F from the remaining ones.
+TEST(TrunkPlanner, FailedSolveAtLiftoffGivesTheSwingLegNoForce) {
+  Harness h(test::MakeState(BalancedJoints()));
+  h.Step();
+  h.gait.walking = true;
+  h.gait.stance[kRight] = false;
+  h.gait.swing_progress[kRight] = 0.0;
+  h.w_ext(0) = std::numeric_limits<double>::quiet_NaN();
+  const ContactPlan& p = h.Step();
+  EXPECT_GE(p.qp_failures, 1);
+  EXPECT_EQ(p.forces.segment<3>(3).norm(), 0.0) << p.forces.transpose();
 }
 
 TEST(TrunkPlanner, BadParametersThrow) {

@@ -24,8 +24,8 @@ constexpr int kLeft = 0, kRight = 1;
 // A random-ish walking state: tilted, turning, moving, joints away from the nominal stance.
 RobotState WalkingState(const Vector6d& joints = (Vector6d() << 0.05, -0.6, 1.2, -0.08, -0.85, 1.45).finished()) {
   Vector12d v;
-  v << 0.2, -0.3, 0.1,            // omega, world
-      0.25, -0.05, 0.08,          // torso origin velocity
+  v << 0.2, -0.3, 0.1,    // omega, world
+      0.25, -0.05, 0.08,  // torso origin velocity
       0.4, -1.2, 0.9, -0.3, 0.8, -1.1;
   return test::MakeState(joints, test::Rpy(0.04, -0.06, 0.3), v, Vector2d(0.1, -0.05));
 }
@@ -111,8 +111,8 @@ TEST(WholeBodyPlanner, DoubleSupportAchievesEveryTask) {
   ASSERT_TRUE(qdd.allFinite());
   for (int i = 0; i < 2; ++i) {
     const double scale = h.model.foot_jacobian_dot_v(i).norm() + 1.0;
-    EXPECT_LT(h.FootAcceleration(i, qdd).norm(), 1e-5 * scale) << "stance foot " << i << ": "
-                                                                 << h.FootAcceleration(i, qdd).transpose();
+    EXPECT_LT(h.FootAcceleration(i, qdd).norm(), 1e-5 * scale)
+        << "stance foot " << i << ": " << h.FootAcceleration(i, qdd).transpose();
   }
   const Vector3d wd = h.OrientationCommand(), cd = h.ComCommand();
   EXPECT_LT((qdd.head<3>() - wd).norm(), 1e-3 * wd.norm()) << qdd.head<3>().transpose() << " vs " << wd.transpose();
