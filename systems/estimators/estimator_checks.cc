@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include "plants/urdf_model.h"
+
 namespace braver {
 
 bool ModelIsFinite(const RobotModel* m) {
@@ -38,8 +40,32 @@ double ContactTrust(const GaitState& gait, int leg, double window) {
   return std::clamp(std::min(s, 1.0 - s) / window, 0.0, 1.0);
 }
 
-Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg) {
-  return model.foot_jacobian(leg).block<3, 3>(0, 6 + 3 * leg).transpose();
+Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg, bool at_contact_point) {
+  Eigen::Matrix3d jac = model.foot_jacobian(leg).block<3, 3>(0, 6 + 3 * leg);
+  if (!at_contact_point) return jac.transpose();
+  const UrdfModel& urdf = model.urdf();
+  const std::vector<UrdfBody>& bodies = urdf.bodies();
+  const FootSphere& foot = urdf.feet()[leg];
+  // The chain from the foot's body up to the root (no allocation: a fixed array).
+  constexpr int kMaxDepth = 16;
+  int chain[kMaxDepth];
+  int depth = 0;
+  for (int b = foot.body; b > 0 && depth < kMaxDepth; b = bodies[b].parent) chain[depth++] = b;
+  const Eigen::VectorXd& q = model.q();
+  const Eigen::Vector3d down(0.0, 0.0, -foot.radius);
+  Eigen::Matrix3d rot = model.torso_rotation();  // body frame to world, walking down the chain
+  for (int k = depth - 1; k >= 0; --k) {
+    const int b = chain[k];
+    const UrdfJoint& j = bodies[b].joint;
+    rot = rot * j.parent_to_child.linear();
+    const int col = b - 1;  // moving joint b - 1: q[7 + col], v[6 + col]
+    if (j.type == UrdfJointType::kRevolute || j.type == UrdfJointType::kContinuous) {
+      rot = rot * Eigen::AngleAxisd(q[7 + col], j.axis).toRotationMatrix();
+      const int c = col - 3 * leg;  // column within the leg's block
+      if (c >= 0 && c < 3) jac.col(c) += (rot * j.axis).cross(down);
+    }
+  }
+  return jac.transpose();
 }
 
 }  // namespace braver

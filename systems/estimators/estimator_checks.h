@@ -29,6 +29,11 @@ double ContactTrust(const GaitState& gait, int leg, double window);
 
 // S_leg,i J_i' of eq. 7: the transpose of the columns of foot i's Jacobian (3 x nv) that belong
 // to leg i's joints (generalized velocities 6 + 3 i .. 8 + 3 i). nv must be 12.
-Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg);
+// at_contact_point = false: the Jacobian of the foot sphere's centre (RobotModel's). true: of
+// the sphere's lowest point, where the ground force acts on flat ground (centre - radius z):
+// each revolute joint j of the leg adds a_j x (-radius z) to its column (a_j its axis in world,
+// from the URDF chain at the model's q). Without it a tangential force F_t looks like a force
+// of F_t (1 + radius / leg length) to the abad joint (~6 % on BRAVER).
+Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg, bool at_contact_point = false);
 
 }  // namespace braver

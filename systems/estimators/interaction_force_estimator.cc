@@ -16,6 +16,7 @@ InteractionForceEstimator::InteractionForceEstimator(std::string name,
     : System(std::move(name)), config_(config) {
   CheckPositive(*this, "cutoff_hz", config_.cutoff_hz, "Hz");
   CheckPeriod(*this, config_.period_s, true);
+  CheckNonNegative(*this, "contact_threshold", config_.contact_threshold, "N");
   if (!(config_.max_condition > 1.0) || !std::isfinite(config_.max_condition))
     ThrowParameterError(*this, "max_condition", "be a finite number > 1", FormatValue(config_.max_condition));
   DeclarePeriod(config_.period_s);
@@ -27,6 +28,8 @@ InteractionForceEstimator::InteractionForceEstimator(std::string name,
   forces_ = DeclareOutput<Vector6>("forces", "N", &InteractionForceEstimator::CalcForces,
                                    {model_.index, gait_.index});
   tau_d_out_ = DeclareOutput<Vector6>("tau_d", "N m", &InteractionForceEstimator::CalcTauD, {model_.index});
+  contact_ = DeclareOutput<Eigen::Vector2d>("contact", "", &InteractionForceEstimator::CalcContact,
+                                           {model_.index, gait_.index});
   health_ = DeclareOutput<EstimatorHealth>("health", "", &InteractionForceEstimator::CalcHealth,
                                            {model_.index, gait_.index});
   memory_ = DeclareState<Memory>("memory", Memory{});
@@ -96,21 +99,33 @@ void InteractionForceEstimator::Step(const Context& ctx, Memory* next) const {
     next->tau_d = beta_ * rho - next->y;
     next->health.valid = true;
     for (int leg = 0; leg < 2; ++leg) {
-      if (!gait.stance[leg]) {
+      const bool planned = gait.stance[leg];
+      const bool always = config_.contact == ContactPolicy::kAllLegs;
+      if (!planned && config_.contact == ContactPolicy::kPlanned) {
         next->forces.segment<3>(3 * leg).setZero();
+        next->contact[leg] = 0.0;
         continue;
       }
-      const Eigen::Matrix3d a = LegJacobianTranspose(*m, leg);  // S_leg,i J_i'
+      const Eigen::Matrix3d a = LegJacobianTranspose(*m, leg, config_.at_contact_point);  // S_leg,i J_i'
       // cond(A)^2 = lambda_max / lambda_min of A'A (eigenvalues in increasing order).
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
       eig.computeDirect(a.transpose() * a, Eigen::EigenvaluesOnly);
       const Eigen::Vector3d& l = eig.eigenvalues();
       if (!(l[0] > 0.0) || l[2] > config_.max_condition * config_.max_condition * l[0]) {
-        next->health.singular |= 1 << leg;  // hold this leg's last force
-        next->health.valid = false;
+        if (planned) {
+          next->health.singular |= 1 << leg;  // hold this stance leg's last force
+          next->health.valid = false;
+        } else {
+          next->forces.segment<3>(3 * leg).setZero();  // a swing leg: no contact assumed
+          next->contact[leg] = 0.0;
+        }
         continue;
       }
-      next->forces.segment<3>(3 * leg) = a.partialPivLu().solve(next->tau_d.segment<3>(3 * leg));
+      const Eigen::Vector3d f = a.partialPivLu().solve(next->tau_d.segment<3>(3 * leg));
+      const bool loaded = f.z() > config_.contact_threshold;  // touched down early / lifts off late
+      const bool in_contact = planned || always || loaded;
+      next->forces.segment<3>(3 * leg) = in_contact ? f : Eigen::Vector3d::Zero();
+      next->contact[leg] = in_contact ? 1.0 : 0.0;
     }
   }
   next->mj_prev = mj;
@@ -121,6 +136,10 @@ void InteractionForceEstimator::Step(const Context& ctx, Memory* next) const {
 
 void InteractionForceEstimator::CalcForces(const Context& ctx, Vector6* out) const {
   *out = Current(ctx).forces;
+}
+
+void InteractionForceEstimator::CalcContact(const Context& ctx, Eigen::Vector2d* out) const {
+  *out = Current(ctx).contact;
 }
 
 void InteractionForceEstimator::CalcTauD(const Context& ctx, Vector6* out) const {

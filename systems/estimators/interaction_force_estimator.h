@@ -20,10 +20,21 @@
 //     sample (the plant holds it), so the block keeps the `tau` input of the previous sample;
 //     `tau` has no direct feedthrough and a controller fed by this block does not make an
 //     algebraic loop.
-// Eq. 7 per stance leg i: F_i = (S_leg,i J_i')^-1 S_leg,i tau_d with J_i the Jacobian of foot
-//   sphere centre i (columns of leg i's joints). A leg whose 3 x 3 matrix has a condition number
-//   above `max_condition` (a straight knee) is near singular: its force is held at its last
-//   value and health.singular gets bit i. Swing legs (gait.stance[i] false) get zero force.
+// Eq. 7 per stance leg i: F_i = (S_leg,i J_i')^-1 S_leg,i tau_d with J_i the Jacobian of the
+//   contact point of foot i, the lowest point of its sphere (`at_contact_point`; or of the
+//   sphere's centre), columns of leg i's joints. A stance leg whose 3 x 3 matrix has a condition
+//   number above `max_condition` (a straight knee) is near singular: its force is held at its
+//   last value and health.singular gets bit i.
+// Which legs carry force (`contact`, ContactPolicy):
+//   kPlanned          the gait's stance flags; planned swing legs get zero force (the paper's
+//                     "per supporting leg")
+//   kPlannedOrLoaded  (default) also a planned swing leg whose estimate pushes up with more than
+//                     `contact_threshold` (Bledt et al.'s fusion of the plan with the force
+//                     estimate): a foot that touches down early or lifts off late keeps its
+//                     force. With kPlanned, walking on the plant, that missing support shows up
+//                     in eq. 10 as a ~10 N upward bias of f_ext.
+//   kAllLegs          every leg's estimate (~0 for a foot in the air when the model is right:
+//                     0.01 N RMS in flight in the tests)
 //
 // First sample, and the first finite sample after a non-finite one: there is no previous sample
 // to difference, so the filter starts from the held estimate (y = beta rho - tau_d_held; the
@@ -34,13 +45,15 @@
 // Ports:
 //   inputs  model   ModelView     the robot model at this sample's state (M, h, v, foot Jacobians)
 //           tau     Vector<6>     joint torques commanded at this sample (N m, q order); no feedthrough
-//           gait    GaitState     planned stance per leg (swing legs get zero force)
+//           gait    GaitState     planned stance per leg
 //   outputs forces  Vector<6>     [F_left; F_right], N, world, force of the ground on the foot
 //                                 (feedthrough from model, gait)
 //           tau_d   Vector<6>     the joint-space estimate tau_d of eq. 6, N m (feedthrough from model)
+//           contact Vector<2>     1 for a leg treated as in contact at this sample, else 0
 //           health  EstimatorHealth  valid, bad_samples, singular legs (feedthrough from model, gait)
 // Parameters (InteractionForceEstimatorConfig): cutoff_hz f_c (Hz, > 0; the paper's proposed
-// estimator uses 500 Hz), period_s dt (s, > 0), max_condition (> 1).
+// estimator uses 500 Hz), period_s dt (s, > 0), max_condition (> 1), contact (ContactPolicy),
+// contact_threshold (N, >= 0).
 #include <string>
 
 #include <Eigen/Core>
@@ -54,12 +67,20 @@
 
 namespace braver {
 
+// Which legs' force estimates are used (see the class comment).
+enum class ContactPolicy { kPlanned, kPlannedOrLoaded, kAllLegs };
+
 struct InteractionForceEstimatorConfig {
   double cutoff_hz = 500.0;     // f_c of eq. 4, Hz (paper, Sec. IV-B: 500 Hz)
   double period_s = 2e-3;       // dt, s (500 Hz)
   double max_condition = 50.0;  // cond(S_leg J') above which a leg counts as singular (BRAVER's
                                 // legs: 3.6 at the nominal stance, ~5 / knee angle when bent
                                 // less: 10 at the knee limit 0.5 rad, 50 at ~0.1 rad)
+  ContactPolicy contact = ContactPolicy::kPlannedOrLoaded;
+  bool at_contact_point = true;  // J_i of the sphere's lowest point (where the plant's ground
+                                 // force acts), not of its centre (see LegJacobianTranspose)
+  double contact_threshold = 15.0;  // N: upward force that marks a planned swing leg as in
+                                    // contact (~18 % of BRAVER's weight; assumed)
 };
 
 class InteractionForceEstimator final : public System {
@@ -78,6 +99,7 @@ class InteractionForceEstimator final : public System {
     Vector6 y = Vector6::Zero();              // the low-pass filter's state
     Vector6 tau_d = Vector6::Zero();          // the last estimate of eq. 6, N m
     Vector6 forces = Vector6::Zero();         // the last output, N
+    Eigen::Vector2d contact = Eigen::Vector2d::Zero();  // legs treated as in contact
     bool started = false;                     // a previous finite sample exists
     EstimatorHealth health;
   };
@@ -90,6 +112,7 @@ class InteractionForceEstimator final : public System {
   InputPort<GaitState> gait() const { return gait_; }
   OutputPort<Vector6> forces() const { return forces_; }
   OutputPort<Vector6> tau_d() const { return tau_d_out_; }
+  OutputPort<Eigen::Vector2d> contact() const { return contact_; }
   OutputPort<EstimatorHealth> health() const { return health_; }
   const InteractionForceEstimatorConfig& config() const { return config_; }
   double gamma() const { return gamma_; }
@@ -104,6 +127,7 @@ class InteractionForceEstimator final : public System {
   const Memory& Current(const Context& ctx) const;
   void CalcForces(const Context& ctx, Vector6* out) const;
   void CalcTauD(const Context& ctx, Vector6* out) const;
+  void CalcContact(const Context& ctx, Eigen::Vector2d* out) const;
   void CalcHealth(const Context& ctx, EstimatorHealth* out) const;
 
   InteractionForceEstimatorConfig config_;
@@ -112,6 +136,7 @@ class InteractionForceEstimator final : public System {
   InputPort<Vector6> tau_;
   InputPort<GaitState> gait_;
   OutputPort<Vector6> forces_, tau_d_out_;
+  OutputPort<Eigen::Vector2d> contact_;
   OutputPort<EstimatorHealth> health_;
   StateIndex<Memory> memory_;
   StateIndex<StepCache<Memory>> cache_;

@@ -33,6 +33,18 @@ void RegisterEstimatorBlocks(BlockRegistry& r) {
                c.period_s = p.GetDouble("period", c.period_s);
                c.cutoff_hz = p.GetDouble("cutoff_hz", c.cutoff_hz);
                c.max_condition = p.GetDouble("max_condition", c.max_condition);
+               c.contact_threshold = p.GetDouble("contact_threshold", c.contact_threshold);
+               c.at_contact_point = p.GetBool("at_contact_point", c.at_contact_point);
+               const std::string contact = p.GetString("contact", "planned_or_loaded");
+               if (contact == "planned") {
+                 c.contact = ContactPolicy::kPlanned;
+               } else if (contact == "planned_or_loaded") {
+                 c.contact = ContactPolicy::kPlannedOrLoaded;
+               } else if (contact == "all_legs") {
+                 c.contact = ContactPolicy::kAllLegs;
+               } else {
+                 p.Fail("contact", "must be planned, planned_or_loaded or all_legs, got '" + contact + "'");
+               }
                return Construct<InteractionForceEstimator>(p, name, c);
              });
   r.Register("ComForceEstimator", "external force at the CoM from the IMU acceleration (eqs. 8, 10)",

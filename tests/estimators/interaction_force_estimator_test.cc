@@ -48,8 +48,16 @@ struct OpenLoop {
   const InteractionForceEstimator* est = nullptr;
 };
 
+// The known answers below hold the force at the sphere centre (HoldingTorques uses its
+// Jacobian), so these open-loop cases use the centre Jacobian unless told otherwise.
+InteractionForceEstimatorConfig AtCentre() {
+  InteractionForceEstimatorConfig c;
+  c.at_contact_point = false;
+  return c;
+}
+
 OpenLoop MakeOpenLoop(std::function<RobotState(double)> state, std::function<V6(double)> tau,
-                      std::function<GaitState(double)> gait, const InteractionForceEstimatorConfig& config = {}) {
+                      std::function<GaitState(double)> gait, const InteractionForceEstimatorConfig& config = AtCentre()) {
   DiagramBuilder b("open_loop");
   auto& src = b.Add<FunctionSource<RobotState>>("state", std::move(state));
   auto& model = b.Add<ModelBlock>("model", Model());
@@ -95,19 +103,61 @@ TEST(InteractionForceEstimatorTest, StaticLegPressingWithAKnownForce) {
   EXPECT_LT(cond, 10.0);
 }
 
-TEST(InteractionForceEstimatorTest, SwingLegsGetZeroForce) {
+// A vertical force has no moment about the sphere centre at the contact point below it: both
+// Jacobians give the same answer; a tangential one differs by about radius / leg length.
+TEST(InteractionForceEstimatorTest, ContactPointJacobianDiffersOnlyForTangentialForces) {
   const RobotState x = StateAt(NominalStance());
-  V6 f;
-  f << 0.0, 0.0, 60.0, 0.0, 0.0, 0.0;
-  const V6 tau = HoldingTorques(x, f);
+  for (const bool tangential : {false, true}) {
+    V6 f;
+    f << 0.0, 0.0, 40.0, 0.0, 0.0, 45.0;
+    if (tangential) f[1] = f[4] = 10.0;
+    const V6 tau = HoldingTorques(x, f);  // the force at the sphere centre
+    InteractionForceEstimatorConfig c;    // at_contact_point = true
+    OpenLoop o = MakeOpenLoop([x](double) { return x; }, [tau](double) { return tau; },
+                              [](double) { return Standing(); }, c);
+    Simulator sim(*o.diagram);
+    sim.AdvanceTo(10 * kDt);
+    const V6 est = sim.context().Get(o.est->forces());
+    if (!tangential) {
+      EXPECT_LT((est - f).norm(), 1e-9);
+    } else {
+      const double rel = std::abs(est[1] - f[1]) / f[1];
+      Report("10 N lateral force held at the centre, read at the contact point: relative difference", rel);
+      EXPECT_GT(rel, 0.02);
+      EXPECT_LT(rel, 0.1);
+    }
+  }
+}
+
+// Planned swing legs: zero force (kPlanned), unless loaded above the threshold
+// (kPlannedOrLoaded, default), or always estimated (kAllLegs).
+TEST(InteractionForceEstimatorTest, ContactPoliciesForPlannedSwingLegs) {
+  const RobotState x = StateAt(NominalStance());
   GaitState g = Standing();
-  g.stance[1] = false;
-  OpenLoop o = MakeOpenLoop([x](double) { return x; }, [tau](double) { return tau; }, [g](double) { return g; });
-  Simulator sim(*o.diagram);
-  sim.AdvanceTo(5 * kDt);
-  const V6 est = sim.context().Get(o.est->forces());
-  EXPECT_LT((est - f).norm(), 1e-9);
-  EXPECT_EQ(est.tail<3>(), V3::Zero());
+  g.stance[1] = false;  // the right leg is planned to swing
+  struct Case {
+    ContactPolicy policy;
+    double right_fz;   // N, what the right foot really carries
+    double expected;   // N, the estimate of it
+  };
+  for (const Case& k : {Case{ContactPolicy::kPlanned, 40.0, 0.0}, Case{ContactPolicy::kPlannedOrLoaded, 40.0, 40.0},
+                        Case{ContactPolicy::kPlannedOrLoaded, 10.0, 0.0}, Case{ContactPolicy::kAllLegs, 10.0, 10.0}}) {
+    V6 f;
+    f << 0.0, 0.0, 50.0, 0.0, 0.0, k.right_fz;
+    const V6 tau = HoldingTorques(x, f);
+    InteractionForceEstimatorConfig c = AtCentre();
+    c.contact = k.policy;
+    OpenLoop o = MakeOpenLoop([x](double) { return x; }, [tau](double) { return tau; }, [g](double) { return g; }, c);
+    Simulator sim(*o.diagram);
+    sim.AdvanceTo(5 * kDt);
+    const V6 est = sim.context().Get(o.est->forces());
+    EXPECT_LT((est.head<3>() - f.head<3>()).norm(), 1e-9);
+    EXPECT_NEAR(est[5], k.expected, 1e-9) << static_cast<int>(k.policy) << " " << k.right_fz;
+    EXPECT_EQ(sim.context().Get(o.est->contact())[1], k.expected > 0 ? 1.0 : 0.0);
+    if (k.expected == 0.0) {
+      EXPECT_EQ(est.tail<3>(), V3::Zero());
+    }
+  }
 }
 
 // The plant standing on the vertical gantry under a joint PD, pressing on the ground; then

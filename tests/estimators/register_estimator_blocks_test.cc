@@ -30,6 +30,8 @@ TEST(RegisterEstimatorBlocksTest, EveryTypeIsMadeFromItsParameters) {
   auto gm = Make(r, "MomentumObserver", "{cutoff_hz: 5, period: 0.002, exact_discrete_pole: false}");
   EXPECT_DOUBLE_EQ(static_cast<MomentumObserver&>(*gm).linear_gain(), 2.0 * M_PI * 5.0);
   EXPECT_EQ(Make(r, "ComForceEstimator", "{leg_motion_correction: false}")->num_inputs(), 3);
+  EXPECT_NO_THROW(Make(r, "InteractionForceEstimator", "{contact: planned, contact_threshold: 20, at_contact_point: false}"));
+  EXPECT_THROW(Make(r, "InteractionForceEstimator", "{contact: sometimes}"), InputError);
 }
 
 TEST(RegisterEstimatorBlocksTest, BadParametersNameTheBlock) {
