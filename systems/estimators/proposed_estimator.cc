@@ -50,6 +50,7 @@ std::unique_ptr<Diagram> BuildDisturbanceEstimator(const DisturbanceEstimatorCon
   b.ExportOutput(force.f_ext(), "f_ext_raw");
   b.ExportOutput(torque.tau_ext(), "tau_ext_raw");
   b.ExportOutput(grf.forces(), "forces");
+  b.ExportOutput(grf.contact(), "contact");
   b.ExportOutput(kf.omega_dot(), "omega_dot");
   b.ExportOutput(kf.omega(), "omega");
   b.ExportOutput(grf.health(), "forces_health");
@@ -78,6 +79,7 @@ std::unique_ptr<Diagram> BuildBaselineEstimator(const BaselineEstimatorConfig& c
   b.ExportOutput(gm.tau_ext(), "tau_ext");
   b.ExportOutput(mux.wrench(), "wrench");
   b.ExportOutput(grf.forces(), "forces");
+  b.ExportOutput(grf.contact(), "contact");
   b.ExportOutput(grf.health(), "forces_health");
   b.ExportOutput(gm.health(), "observer_health");
   return b.Build();

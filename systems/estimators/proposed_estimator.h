@@ -21,6 +21,7 @@
 //           wrench          Vector<6>        [f_ext; tau_ext]
 //           f_ext_raw, tau_ext_raw  Vector<3>  the same before the moving average
 //           forces          Vector<6>        ground reaction estimates [F_left; F_right], N, world
+//           contact         Vector<2>        legs treated as in contact (InteractionForceEstimator)
 //           omega_dot       Vector<3>        rad/s^2, world (Kalman filter)
 //           omega           Vector<3>        rad/s, world (Kalman filter)
 //           forces_health, f_ext_health, tau_ext_health, kf_health  EstimatorHealth
@@ -56,7 +57,7 @@ struct BaselineEstimatorConfig {
   MomentumObserverConfig observer;
 };
 
-// Exported ports: inputs model, tau, gait; outputs f_ext, tau_ext, wrench, forces,
+// Exported ports: inputs model, tau, gait; outputs f_ext, tau_ext, wrench, forces, contact,
 // forces_health, observer_health (types as above).
 std::unique_ptr<Diagram> BuildBaselineEstimator(const BaselineEstimatorConfig& config = {},
                                                 const std::string& name = "momentum_observer");
