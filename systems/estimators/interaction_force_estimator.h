@@ -53,7 +53,7 @@
 //           health  EstimatorHealth  valid, bad_samples, singular legs (feedthrough from model, gait)
 // Parameters (InteractionForceEstimatorConfig): cutoff_hz f_c (Hz, > 0; the paper's proposed
 // estimator uses 500 Hz), period_s dt (s, > 0), max_condition (> 1), contact (ContactPolicy),
-// contact_threshold (N, >= 0).
+// contact_threshold (N, >= 0), at_contact_point (default true).
 #include <string>
 
 #include <Eigen/Core>
