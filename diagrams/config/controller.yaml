@@ -13,7 +13,7 @@ gait:                      # paper: stepping frequency 2.5 Hz, duty 0.55
 
 foot_placement:            # Raibert + capture point + integral (systems/controllers/foot_placement.h)
   k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)
-  k_i: 0.15                # 1/s, gain on the integrated velocity error
+  k_i: 0.15                # (-), gain on the integrated velocity error (m)
   max_integral: 0.4        # m
   lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
   min_width: 0.05          # m, feet never closer than this to the CoM laterally

@@ -30,7 +30,7 @@ namespace braver {
 
 struct FootPlacementConfig {
   double k_v = 0.12;            // s, velocity-error gain
-  double k_i = 0.15;            // 1/s, gain on the integrated velocity error
+  double k_i = 0.15;            // (unitless), gain on the integrated velocity error e_i (m)
   double max_integral = 0.4;    // m, clamp of the integrated velocity error
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)

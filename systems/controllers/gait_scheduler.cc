@@ -1,5 +1,6 @@
 #include "systems/controllers/gait_scheduler.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace braver {
@@ -27,6 +28,10 @@ GaitState GaitScheduler::At(double t) const {
       g.phase[i] = offset[i];
       g.stance[i] = true;
       g.stance_progress[i] = 0.5;
+      if (i == 1) {
+        const double left = (config_.start_s - t) / (config_.duty * config_.cycle_s);
+        g.stance_progress[i] = std::clamp(1.0 - left, 0.5, 1.0);
+      }
       g.swing_progress[i] = 0.0;
       continue;
     }

@@ -1,11 +1,13 @@
 #pragma once
 // GaitScheduler: the periodic walking gait of the paper (Sec. IV: stepping frequency 2.5 Hz,
 // duty cycle 0.55). Each leg runs the gait cycle T (0.4 s); leg i's phase is
-//   phi_i(t) = frac((t - t_start) / T + offset_i),   offsets 0 (left) and 0.5 (right),
+//   phi_i(t) = frac((t - t_start) / T + offset_i),   offsets duty - 0.5 (left) and duty (right),
 // stance while phi_i < duty, swing after. Stance lasts duty T = 0.22 s, swing (1 - duty) T =
 // 0.18 s; with the legs half a cycle apart there are two double-support phases of
-// (duty - 0.5) T = 0.02 s per cycle. Before t_start both legs stand (walking = false); the
-// right leg is the first to swing.
+// (duty - 0.5) T = 0.02 s per cycle. The offsets make the right leg lift off exactly at t_start
+// (the left one half a cycle later). Before t_start both legs stand (walking = false); the right
+// leg's stance_progress then ramps from 0.5 to 1 over the last duty T so that its planned force
+// ramps down before the first lift-off.
 //
 // Ports: output gait GaitState (reads only time).
 // Parameters: cycle_s T (s), duty (0.5, 1), start_s (s).

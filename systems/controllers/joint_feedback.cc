@@ -37,6 +37,7 @@ void JointFeedback::CalcFaults(const Context& ctx, double* out) const {
   Vector6d tau;
   CalcTau(ctx, &tau);
   const bool fault = !(ctx.input(command_).tau.allFinite() && ctx.input(reference_).q.allFinite() &&
+                       ctx.input(reference_).qd.allFinite() &&
                        ctx.input(state_).q.allFinite() && ctx.input(state_).v.allFinite());
   *out = ctx.state(memory_).faults + (fault ? 1.0 : 0.0);
 }

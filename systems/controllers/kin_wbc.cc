@@ -29,6 +29,7 @@ void KinWbc::CalcReference(const Context& ctx, JointReference* out) const {
     const TaskVector xd = i == 0 ? TaskVector(TaskVector::Zero(t.J.rows())) : t.xd;
     dq += Jinv * (e - t.J * dq);
     qdot += Jinv * (xd - t.J * qdot);
+    TruncatedPseudoInverse(Jpre, 1e-9, &Jinv);  // exact projector for N
     N = N * (Matrix12d::Identity() - Jinv * Jpre);
   }
   const Eigen::Matrix<double, 13, 1> q = m.q();

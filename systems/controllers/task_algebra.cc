@@ -1,5 +1,7 @@
 #include "systems/controllers/task_algebra.h"
 
+#include <Eigen/Eigenvalues>
+
 namespace braver {
 
 void DynamicallyConsistentInverse(const TaskJacobian& J, const Matrix12d& Minv, double damping, TaskInverse* out) {
@@ -20,6 +22,30 @@ void DampedPseudoInverse(const TaskJacobian& J, double damping, TaskInverse* out
   const Eigen::LDLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>> ldlt(JJt);
   Eigen::Matrix<double, Eigen::Dynamic, kNv, 0, 6, kNv> t = ldlt.solve(J);
   *out = t.transpose();
+}
+
+namespace {
+using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+// G^+ with eigenvalues below rel * max dropped.
+Gram TruncatedInverse(const Gram& G, double rel) {
+  const Eigen::SelfAdjointEigenSolver<Gram> eig(G);
+  const auto& d = eig.eigenvalues();
+  const double floor = rel * std::max(d.cwiseAbs().maxCoeff(), 1e-300);
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> inv(d.size());
+  for (int i = 0; i < d.size(); ++i) inv[i] = d[i] > floor ? 1.0 / d[i] : 0.0;
+  return eig.eigenvectors() * inv.asDiagonal() * eig.eigenvectors().transpose();
+}
+}  // namespace
+
+void TruncatedDynamicallyConsistentInverse(const TaskJacobian& J, const Matrix12d& Minv, double rel, TaskInverse* out) {
+  const TaskInverse MinvJt = Minv * J.transpose();
+  const Gram G = J * MinvJt;
+  *out = MinvJt * TruncatedInverse(G, rel);
+}
+
+void TruncatedPseudoInverse(const TaskJacobian& J, double rel, TaskInverse* out) {
+  const Gram G = J * J.transpose();
+  *out = J.transpose() * TruncatedInverse(G, rel);
 }
 
 }  // namespace braver

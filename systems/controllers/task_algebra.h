@@ -17,6 +17,13 @@ using TaskInverse = Eigen::Matrix<double, kNv, Eigen::Dynamic, 0, kNv, 6>;
 
 void DynamicallyConsistentInverse(const TaskJacobian& J, const Matrix12d& Minv, double damping, TaskInverse* out);
 void DampedPseudoInverse(const TaskJacobian& J, double damping, TaskInverse* out);
+// Truncated versions for the null-space projectors N = I - J^+ J: the Gram matrix's eigenvalues
+// below rel_threshold times the largest are dropped rather than damped, so that N stays an exact
+// projector (J N = 0) even when J is singular and a singular lower task cannot leak into the
+// tasks above it.
+void TruncatedDynamicallyConsistentInverse(const TaskJacobian& J, const Matrix12d& Minv, double rel_threshold,
+                                           TaskInverse* out);
+void TruncatedPseudoInverse(const TaskJacobian& J, double rel_threshold, TaskInverse* out);
 
 // A task of the hierarchy: x_ddot = J q_ddot + J_dot v, and its command.
 struct Task {

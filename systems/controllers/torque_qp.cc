@@ -52,7 +52,6 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
   QpProblem& qp = w.problem[mask];
   const Matrix12d M = m.mass_matrix();
   const Vector12d h = m.bias_forces();
-  const Eigen::Matrix<double, 12, 1> v = m.v();
   // Stacked stance Jacobian (rows of stance feet) and the planned forces.
   Eigen::Matrix<double, 6, 12> Jst = Eigen::Matrix<double, 6, 12>::Zero();
   Vector6d Fstar = Vector6d::Zero(), Jdv = Vector6d::Zero();

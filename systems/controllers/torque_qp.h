@@ -7,7 +7,9 @@
 //        eps_i = J_st,i q_ddot + J_st,i_dot v                  (relaxed stance: foot acceleration)
 //        -eta_j <= J_sw,j (q_ddot - q_ddot^d) <= eta_j         (relaxed swing tracking)
 //        friction pyramid and 0 <= Fz <= Fz_max on F = F* + dF
-// with q_ddot = q_ddot^d + dq_ddot. W*_com,d - W_com = S_f J_st' (F* - F) = -S_f J_st' dF.
+// with q_ddot = q_ddot^d + dq_ddot. The wrench term is taken in the floating-base coordinates:
+// S_f J_st' (F* - F) = -S_f J_st' dF, i.e. [moment about the torso origin; force] in v order
+// (the same wrench as eq. 29's up to the change of reference point; w1 weighs it per row).
 // Then tau^cmd = S_j (M q_ddot + h - J_st' F): the joint rows of eq. 1.
 // The QP has 12 + 6 n_st + 3 n_sw variables (24 in double support, 21 in single), 6 + 3 n_st
 // equalities and 5 n_st + 6 n_sw inequality rows; one preallocated problem per contact set, solved

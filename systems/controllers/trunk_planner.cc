@@ -128,13 +128,20 @@ void TrunkPlanner::CalcPlan(const Context& ctx, ContactPlan* out) const {
     }
     qp.A_in(r + 4, col + 2) = 1.0;
     qp.lower(r + 4) = config_.fz_min;
-    qp.upper(r + 4) = RampedFzMax(g.walking ? g.stance_progress[i] : 0.5, config_.ramp, config_.fz_min, config_.fz_max);
+    qp.upper(r + 4) = RampedFzMax(g.stance_progress[i], config_.ramp, config_.fz_min, config_.fz_max);
     ++k;
   }
   Eigen::VectorXd& x = wk.x[mask];
   if (wk.solver[mask].Solve(qp, &x) != QpStatus::kSolved) {
+    // The last good plan, without forces on legs that are no longer in stance.
     out->qp_failures = mem.last.qp_failures + 1;
-    return;  // the last good plan
+    out->wrench.setZero();
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (!(mask & (1 << i))) out->forces.segment<3>(3 * i).setZero();
+      out->wrench.head<3>() += out->forces.segment<3>(3 * i);
+      out->wrench.tail<3>() += (m.foot_position(i) - c).cross(Eigen::Vector3d(out->forces.segment<3>(3 * i)));
+    }
+    return;
   }
   out->forces.setZero();
   k = 0;

@@ -78,6 +78,7 @@ void WholeBodyPlanner::CalcQdd(const Context& ctx, Vector12d* out) const {
     DynamicallyConsistentInverse(Jpre, Minv, gains_.damping, &Jinv);
     const TaskVector rhs = (i == 0 ? TaskVector(-t.Jdot_v) : TaskVector(t.xdd - t.Jdot_v)) - t.J * qdd;
     qdd += Jinv * rhs;
+    TruncatedDynamicallyConsistentInverse(Jpre, Minv, 1e-9, &Jinv);  // exact projector for N
     N = N * (Matrix12d::Identity() - Jinv * Jpre);
   }
   *out = qdd;

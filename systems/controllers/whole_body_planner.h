@@ -10,6 +10,8 @@
 //   q_ddot_1 = J_1^{M+} (x_ddot_1^d - J_1_dot v),  N_1 = I - J_1^{M+} J_1
 //   J_{i|pre} = J_i N_{i-1};  q_ddot_i = q_ddot_{i-1} + J_{i|pre}^{M+} (x_ddot_i^d - J_i_dot v - J_i q_ddot_{i-1})
 //   N_i = N_{i-1} (I - J_{i|pre}^{M+} J_{i|pre})
+// The commands use damped inverses (finite near singular tasks); the projectors N use truncated
+// ones (exact, so a singular lower task cannot disturb higher ones).
 // Output q_ddot^d (12). Tasks are filled by small functions (FillTasks), shared with KinWBC.
 //
 // Ports: inputs model ModelView, gait GaitState, body BodyReference, swing SwingReference;

@@ -124,16 +124,13 @@ TEST(GaitScheduler, PhasesAndProgress) {
   for (double s : {0.1, 0.5, 0.9}) EXPECT_NEAR(gait.At(t_r + kSwing + s * kStance).stance_progress[kRight], s, 1e-4);
 }
 
-// The header documents phi_i(t) = frac((t - t_start) / T + offset_i) with offsets 0 (left) and
-// 0.5 (right). BUG (doc or code): the code uses offsets duty - 0.5 = 0.05 (left) and duty = 0.55
-// (right), so that the right leg lifts off exactly at t_start; the timing of stance and swing is
-// the same either way only up to a 0.02 s shift. The phase output (logged as phase_left/right)
-// differs from the documented formula by 0.05.
+// The header documents phi_i(t) = frac((t - t_start) / T + offset_i) with offsets duty - 0.5
+// (left) and duty (right), so that the right leg lifts off exactly at t_start.
 TEST(GaitScheduler, PhaseFollowsTheDocumentedFormula) {
   const GaitScheduler gait = Default();
   for (double t : {kStart, kStart + 0.1, kStart + 0.25}) {
     const GaitState g = gait.At(t);
-    double left = (t - kStart) / kT, right = (t - kStart) / kT + 0.5;
+    double left = (t - kStart) / kT + 0.55 - 0.5, right = (t - kStart) / kT + 0.55;
     left -= std::floor(left);
     right -= std::floor(right);
     EXPECT_NEAR(g.phase[kLeft], left, 1e-9) << t;

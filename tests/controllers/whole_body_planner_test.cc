@@ -181,6 +181,10 @@ TEST(WholeBodyPlanner, MatchesTheDocumentedRecursion) {
     return Eigen::MatrixXd(Minv * J.transpose() *
                            (J * Minv * J.transpose() + l2 * Eigen::MatrixXd::Identity(J.rows(), J.rows())).inverse());
   };
+  // The projectors use the undamped (exact) inverse (header: truncated inverses for N).
+  auto exact = [&](const Eigen::MatrixXd& J) {
+    return Eigen::MatrixXd(Minv * J.transpose() * (J * Minv * J.transpose()).completeOrthogonalDecomposition().pseudoInverse());
+  };
   Eigen::MatrixXd Jo = Eigen::MatrixXd::Zero(3, 12);
   Jo.leftCols(3).setIdentity();
   const Eigen::MatrixXd Js[4] = {m.foot_jacobian(kRight), Jo, m.com_jacobian(), m.foot_jacobian(kLeft)};
@@ -191,7 +195,7 @@ TEST(WholeBodyPlanner, MatchesTheDocumentedRecursion) {
   for (int i = 0; i < 4; ++i) {
     const Eigen::MatrixXd Jpre = Js[i] * N, Jinv = dci(Jpre);
     x += Jinv * (rhs[i] - Js[i] * x);
-    N = N * (Eigen::MatrixXd::Identity(12, 12) - Jinv * Jpre);
+    N = N * (Eigen::MatrixXd::Identity(12, 12) - exact(Jpre) * Jpre);
   }
   EXPECT_LT((qdd - x).norm(), 1e-8 * x.norm()) << qdd.transpose() << "\n" << x.transpose();
 }
