@@ -182,7 +182,11 @@ TEST(BaseStateEstimatorTest, NonFiniteReadingsHoldTheOutputAndRaiseTheFlag) {
   RobotModel model(UrdfModel::FromFile(UrdfModel::BraverUrdfPath()));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   DiagramBuilder b("open");
-  auto& imu = b.Add<FunctionSource<ImuReading>>("imu", [](double) { return ImuReading{}; });
+  auto& imu = b.Add<FunctionSource<ImuReading>>("imu", [](double) {
+    ImuReading r;  // at rest, level: the accelerometer reads +g
+    r.specific_force << 0.0, 0.0, 9.81;
+    return r;
+  });
   auto& joints = b.Add<FunctionSource<JointReading>>("joints", [nan](double t) {
     JointReading j;
     j.q = NominalStance();
