@@ -1,5 +1,8 @@
 #include "diagrams/walk_loop.h"
 
+#include <cmath>
+#include <sstream>
+
 #include "diagrams/walk_telemetry.h"
 #include "plants/disturbance_source.h"
 #include "solvers/dense_qp_solver.h"
@@ -14,7 +17,10 @@
 #include "systems/controllers/trunk_planner.h"
 #include "systems/controllers/whole_body_planner.h"
 #include "systems/framework/diagram_builder.h"
+#include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/proposed_estimator.h"
 #include "systems/primitives/constant.h"
+#include "systems/sensors/joint_encoders.h"
 
 namespace braver {
 
@@ -68,8 +74,76 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.ExportOutput(tqp.command(), "joint_command");
   b.ExportOutput(trunk.body(), "body");
   b.ExportOutput(gait.gait(), "gait");
+  b.ExportOutput(rm.model(), "model");
   return b.Build();
 }
+
+double ObserverCutoff(const std::string& observer) {
+  if (observer == "proposed") return 0.0;
+  if (observer.rfind("gm:", 0) == 0) {
+    try {
+      size_t used = 0;
+      const double f = std::stod(observer.substr(3), &used);
+      if (used == observer.size() - 3 && f > 0.0 && std::isfinite(f)) return f;
+    } catch (const std::exception&) {
+    }
+  }
+  throw InputError("unknown observer '" + observer + "'; use proposed or gm:<cut-off in Hz> (e.g. gm:10)");
+}
+
+std::string ObserverName(const std::string& observer) {
+  ObserverCutoff(observer);
+  return observer == "proposed" ? observer : "gm" + observer.substr(3);
+}
+
+namespace {
+
+// Sets the IMU sample to NaN during a time window (fault injection for tests).
+class ImuFault final : public System {
+ public:
+  ImuFault(std::string name, double start, double duration, double period) : System(std::move(name)), start_(start), end_(start + duration) {
+    DeclarePeriod(period);
+    in_ = DeclareInput<ImuSample>("in");
+    out_ = DeclareOutput<ImuSample>("out", "", &ImuFault::Calc, {in_.index});
+  }
+  std::string kind() const override { return "ImuFault"; }
+  InputPort<ImuSample> in_;
+  OutputPort<ImuSample> out_;
+
+ private:
+  void Calc(const Context& c, ImuSample* out) const {
+    *out = c.input(in_);
+    if (c.time() >= start_ - 1e-9 && c.time() < end_ - 1e-9) out->specific_force.setConstant(std::nan(""));
+  }
+  double start_, end_;
+};
+
+// The torso position and velocity of a RobotState, for the log.
+class StatePv final : public System {
+ public:
+  StatePv(std::string name, double period) : System(std::move(name)) {
+    DeclarePeriod(period);
+    in_ = DeclareInput<RobotState>("state");
+    out_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("pv", "m, m/s", &StatePv::Calc, {in_.index});
+  }
+  std::string kind() const override { return "StatePv"; }
+  InputPort<RobotState> in_;
+  OutputPort<Eigen::Matrix<double, 6, 1>> out_;
+
+ private:
+  void Calc(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
+    const RobotState& x = c.input(in_);
+    *out << x.q.head<3>(), x.v.segment<3>(3);
+  }
+};
+
+std::vector<std::string> Cols(const std::string& prefix, std::initializer_list<const char*> names) {
+  std::vector<std::string> v;
+  for (const char* n : names) v.push_back(prefix + n);
+  return v;
+}
+
+}  // namespace
 
 WalkLoop BuildWalkLoop(const WalkOptions& o) {
   WalkLoop loop;
@@ -87,7 +161,69 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   auto& log = b.Add<LogSink>("log", o.log_period_s, o.duration_s);
 
   using V6 = Eigen::Matrix<double, 6, 1>;
-  b.Connect(plant.state(), controller.GetInput<RobotState>("state"));
+  std::vector<std::pair<std::string, const System*>> estimators;
+  const BaseStateEstimator* base_ptr = nullptr;
+  if (!o.sensors) {
+    b.Connect(plant.state(), controller.GetInput<RobotState>("state"));
+  } else {
+  // Sensors, base state estimation, disturbance observers.
+  auto& imu = b.Add<ImuModel>("imu", o.imu);
+  JointEncodersConfig enc_config;
+  enc_config.period_s = T;
+  auto& encoders = b.Add<JointEncoders>("encoders", enc_config);
+  b.Connect(plant.torso(), imu.torso());
+  b.Connect(plant.state(), encoders.state());
+  OutputPort<ImuSample> imu_out = imu.sample();
+  if (o.imu_nan_start_s >= 0.0) {
+    auto& fault = b.Add<ImuFault>("imu_fault", o.imu_nan_start_s, o.imu_nan_duration_s, T);
+    b.Connect(imu.sample(), fault.in_);
+    imu_out = fault.out_;
+  }
+  auto& base = b.Add<BaseStateEstimator>("base_state_estimator", *loop.model);
+  base_ptr = &base;
+  b.Connect(imu_out, base.imu());
+  b.Connect(encoders.sample(), base.joints());
+  b.Connect(controller.GetOutput<GaitState>("gait"), base.gait());
+  b.Connect(o.estimated_state ? base.state() : plant.state(), controller.GetInput<RobotState>("state"));
+
+  std::vector<std::string> observers = o.observers;
+  const std::string chosen = o.estimator == "proposed" ? "proposed" : "gm:" + [&] {
+    std::ostringstream s;
+    s << o.gm_cutoff_hz;
+    return s.str();
+  }();
+  if (o.estimator != "proposed" && o.estimator != "gm") throw InputError("unknown estimator '" + o.estimator + "'; valid: proposed, gm");
+  bool have_chosen = false;
+  for (const auto& obs : observers) have_chosen = have_chosen || ObserverCutoff(obs) == ObserverCutoff(chosen);
+  if (!have_chosen) observers.push_back(chosen);
+  for (const auto& obs : observers) {
+    const std::string name = ObserverName(obs);
+    for (const auto& n : loop.observer_names)
+      if (n == name) throw InputError("observer '" + obs + "' listed twice");
+    loop.observer_names.push_back(name);
+    std::unique_ptr<Diagram> est;
+    if (obs == "proposed") {
+      DisturbanceEstimatorConfig c;
+      c.period_s = T;
+      c.moving_average = o.moving_average;
+      est = BuildDisturbanceEstimator(c, name);
+    } else {
+      BaselineEstimatorConfig c;
+      c.period_s = T;
+      c.observer.cutoff_hz = ObserverCutoff(obs);
+      est = BuildBaselineEstimator(c, name);
+    }
+    auto& e = b.Add(std::move(est));
+    b.Connect(controller.GetOutput<ModelView>("model"), e.GetInput<ModelView>("model"));
+    b.Connect(controller.GetOutput<Eigen::Matrix<double, 6, 1>>("tau"), e.GetInput<Eigen::Matrix<double, 6, 1>>("tau"));
+    b.Connect(controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
+    if (obs == "proposed") b.Connect(imu_out, e.GetInput<ImuSample>("imu"));
+    if (o.compensation && ObserverCutoff(obs) == ObserverCutoff(chosen)) {
+      b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("external_wrench"));
+    }
+    estimators.push_back({name, &e});
+  }
+  }
   b.Connect(command.GetOutput<Eigen::Vector3d>("y"), controller.GetInput<Eigen::Vector3d>("command"));
   b.Connect(controller.GetOutput<V6>("tau"), plant.tau());
   b.Connect(disturbance.wrench(), plant.wrench());
@@ -123,6 +259,26 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(telemetry.gait_flags(), log.AddChannel<Eigen::Vector4d>("gait", {"phase_left", "phase_right", "contact_left", "contact_right"}));
   b.Connect(disturbance.wrench(), log.AddChannel<V6>("disturbance", {"dist_fx", "dist_fy", "dist_fz", "dist_tx", "dist_ty", "dist_tz"},
                                                      {"N", "N", "N", "N m", "N m", "N m"}));
+  // Estimates against the truth.
+  using V3 = Eigen::Vector3d;
+  if (o.sensors) {
+  b.Connect(plant.external_wrench(), log.AddChannel<V6>("ext_true", {"f_ext_true_x", "f_ext_true_y", "f_ext_true_z", "tau_ext_true_x",
+                                                                    "tau_ext_true_y", "tau_ext_true_z"},
+                                                        {"N", "N", "N", "N m", "N m", "N m"}));
+  for (const auto& [name, e] : estimators) {
+    b.Connect(e->GetOutput<V3>("f_ext"), log.AddChannel<V3>("f_" + name, Cols("f_ext_" + name + "_", {"x", "y", "z"}), {"N", "N", "N"}));
+    b.Connect(e->GetOutput<V3>("tau_ext"), log.AddChannel<V3>("tau_" + name, Cols("tau_ext_" + name + "_", {"x", "y", "z"}), {"N m", "N m", "N m"}));
+    b.Connect(e->GetOutput<EstimatorHealth>("forces_health"),
+              log.AddChannel<EstimatorHealth>("health_" + name, Cols(name + "_", {"valid", "bad_samples", "singular"})));
+    if (name == loop.observer_names.front()) {
+      b.Connect(e->GetOutput<V6>("forces"), log.AddChannel<V6>("grf_est", Cols("grf_est_", {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z"}),
+                                                                {"N", "N", "N", "N", "N", "N"}));
+    }
+  }
+  auto& pv = b.Add<StatePv>("state_estimate", T);
+  b.Connect(base_ptr->state(), pv.in_);
+  b.Connect(pv.out_, log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
+  }
   loop.diagram = b.Build();
   loop.plant = &plant;
   loop.log = &log;

@@ -11,6 +11,7 @@
 
 #include "plants/braver_plant.h"
 #include "plants/disturbance_spec.h"
+#include "systems/sensors/imu_model.h"
 #include "systems/controllers/controller_config.h"
 #include "systems/framework/diagram.h"
 #include "systems/framework/log_sink.h"
@@ -26,6 +27,20 @@ struct WalkOptions {
   double duration_s = 30.0;     // the log holds this long a run
   std::string qp_solver = "dense";  // dense | ipopt
   double log_period_s = 2e-3;
+
+  // Sensors and estimation (issue 5). Observers run side by side on the same signals and are
+  // all logged; the one named by `estimator` feeds W_ext to the trunk planner when
+  // `compensation` is on.
+  bool sensors = true;               // false: the bare loop of Fig. 2 (no IMU, encoders, estimators)
+  ImuConfig imu;                     // noise, bias, seed (noiseless by default)
+  std::vector<std::string> observers = {"proposed"};  // "proposed", "gm:<cutoff Hz>" (e.g. gm:10)
+  std::string estimator = "proposed";                  // proposed | gm
+  double gm_cutoff_hz = 10.0;        // cut-off of the GM observer chosen by `estimator`
+  bool moving_average = true;        // eq. 18 in the proposed estimator
+  bool compensation = false;         // feed the chosen estimate to the trunk planner (eq. 21)
+  bool estimated_state = false;      // the controller reads the base state estimator, not the truth
+  // Fault injection for tests: the IMU sample is NaN during [start, start + duration).
+  double imu_nan_start_s = -1.0, imu_nan_duration_s = 0.0;
 };
 
 struct WalkLoop {
@@ -36,12 +51,19 @@ struct WalkLoop {
   std::unique_ptr<RobotModel> model;   // a model of the robot for the caller (joint names, limits)
   OutputPort<Eigen::Matrix<double, 6, 1>> tau;  // the controller's torques (N m)
   OutputPort<JointCommand> command;             // tau^cmd and the QP failure counts
+  std::vector<std::string> observer_names;      // log names: proposed, gm100, gm0.1, ...
 };
+
+// "gm:10" -> 10 (Hz); "proposed" -> 0; anything else is an InputError listing the forms.
+double ObserverCutoff(const std::string& observer);
+// The log name of an observer: "proposed" or "gm<cutoff as written>" ("gm:0.1" -> "gm0.1").
+std::string ObserverName(const std::string& observer);
 
 // The controller alone as a diagram "controller" with inputs state (RobotState),
 // external_wrench (Vector<6>, W_ext, default 0), command (Vector<3>: vx, vy m/s, yaw rate
 // rad/s; default 0) and outputs tau (Vector<6>), joint_command (JointCommand), body (BodyReference),
-// gait (GaitState). The diagram keeps its own copy of `model`. qp_solver: dense | ipopt.
+// gait (GaitState), model (ModelView: the robot model at the state read). The diagram keeps its
+// own copy of `model`. qp_solver: dense | ipopt.
 std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const ControllerConfig& config,
                                                 const std::string& qp_solver);
 

@@ -1,5 +1,6 @@
 # The closed loop of the paper's Fig. 2 as a text spec: the same diagram as
-# diagrams/walk_loop.cc (BuildWalkLoop with its defaults: 0.05 m/s, no disturbance, 30 s log).
+# diagrams/walk_loop.cc (BuildWalkLoop with its defaults: 0.05 m/s, no disturbance, 30 s log,
+# and sensors = false: true state, no IMU, encoders or estimators).
 # tests/diagrams/closed_loop_spec_test.cc checks that both give the same graph and the same log.
 # Draw it: ./braver graph diagrams/specs/closed_loop.yaml -o closed_loop.svg
 name: walk

@@ -27,6 +27,7 @@ std::string Csv(const Diagram& d, const LogSink& log, double t, const std::strin
 
 TEST(ClosedLoopSpec, SameGraphAndSameRunAsTheCppWiring) {
   WalkOptions o;  // defaults: 0.05 m/s, no disturbance, 30 s log
+  o.sensors = false;  // the spec is the bare loop of Fig. 2 (true state, no estimators)
   WalkLoop code = BuildWalkLoop(o);
   auto spec = BuildDiagramFromSpecFile(std::string(BRAVER_SOURCE_DIR) + "/diagrams/specs/closed_loop.yaml", MakeBlockLibrary());
   EXPECT_EQ(ToDot(*spec), ToDot(*code.diagram));
