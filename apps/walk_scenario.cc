@@ -48,12 +48,34 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--urdf", urdf, "robot model (default: plants/models/braver.urdf)");
   app.add_option("--seed", seed, "seed of every random source (sensor noise)")->capture_default_str();
   app.add_flag("--plot", plot, "also write PNG plots");
+  std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
+  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | gm")
+      ->capture_default_str()->check(CLI::IsMember({"proposed", "gm"}));
+  app.add_option("--gm-cutoff", o.gm_cutoff_hz, "cut-off of the GM observer chosen by --estimator gm, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--maf", maf, "the moving-average filter (eq. 18) of the proposed estimator: on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--compensation", compensation, "feed the estimate to the trunk planner (eq. 21): on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--state", state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
+  app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
+  app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
   app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
   if (!urdf.empty()) o.plant.urdf_path = urdf;
   if (!config.empty()) LoadControllerConfig(config, &o.controller);
+  o.estimator = estimator;
+  o.moving_average = maf == "on";
+  o.compensation = compensation == "on";
+  o.estimated_state = state_source == "estimated";
+  o.imu.gyro_noise_stddev.setConstant(o.imu.gyro_noise_stddev[0]);
+  o.imu.seed = seed;
+  o.observers.clear();
+  for (size_t a = 0; a <= observers.size();) {
+    const size_t b = std::min(observers.find(',', a), observers.size());
+    if (b > a) o.observers.push_back(observers.substr(a, b - a));
+    a = b + 1;
+  }
+  for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
   PrepareOutputFolder(out);
   WalkResult r = RunWalk(o);
   const std::string log = out + "/log.csv";
@@ -61,7 +83,16 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::ofstream(out + "/summary.json") << ToJson(r.summary);
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "") << "\n";
-  if (plot) WritePlots(log, out);
+  if (plot) {
+    WritePlots(log, out);
+    std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";
+    for (const auto& n : r.loop.observer_names) {
+      f += ",f_ext_" + n + "_x";
+      fy += ",f_ext_" + n + "_y";
+      tx += ",tau_ext_" + n + "_x";
+    }
+    if (Plot(log, out + "/estimates.png", {f, fy, tx}, "estimates against the truth")) std::cout << "wrote " << out << "/estimates.png\n";
+  }
   return r.summary.fell ? 3 : 0;
 }
 

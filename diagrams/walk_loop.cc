@@ -137,6 +137,13 @@ class StatePv final : public System {
   }
 };
 
+// A system name from an observer's log name ('.' is not allowed in system names).
+std::string SystemName(std::string name) {
+  for (char& c : name)
+    if (c == '.') c = '_';
+  return name;
+}
+
 std::vector<std::string> Cols(const std::string& prefix, std::initializer_list<const char*> names) {
   std::vector<std::string> v;
   for (const char* n : names) v.push_back(prefix + n);
@@ -206,12 +213,12 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
       DisturbanceEstimatorConfig c;
       c.period_s = T;
       c.moving_average = o.moving_average;
-      est = BuildDisturbanceEstimator(c, name);
+      est = BuildDisturbanceEstimator(c, SystemName(name));
     } else {
       BaselineEstimatorConfig c;
       c.period_s = T;
       c.observer.cutoff_hz = ObserverCutoff(obs);
-      est = BuildBaselineEstimator(c, name);
+      est = BuildBaselineEstimator(c, SystemName(name));
     }
     auto& e = b.Add(std::move(est));
     b.Connect(controller.GetOutput<ModelView>("model"), e.GetInput<ModelView>("model"));
@@ -266,10 +273,10 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
                                                                     "tau_ext_true_y", "tau_ext_true_z"},
                                                         {"N", "N", "N", "N m", "N m", "N m"}));
   for (const auto& [name, e] : estimators) {
-    b.Connect(e->GetOutput<V3>("f_ext"), log.AddChannel<V3>("f_" + name, Cols("f_ext_" + name + "_", {"x", "y", "z"}), {"N", "N", "N"}));
-    b.Connect(e->GetOutput<V3>("tau_ext"), log.AddChannel<V3>("tau_" + name, Cols("tau_ext_" + name + "_", {"x", "y", "z"}), {"N m", "N m", "N m"}));
-    b.Connect(e->GetOutput<EstimatorHealth>("forces_health"),
-              log.AddChannel<EstimatorHealth>("health_" + name, Cols(name + "_", {"valid", "bad_samples", "singular"})));
+    b.Connect(e->GetOutput<V3>("f_ext"), log.AddChannel<V3>("f_" + SystemName(name), Cols("f_ext_" + name + "_", {"x", "y", "z"}), {"N", "N", "N"}));
+    b.Connect(e->GetOutput<V3>("tau_ext"), log.AddChannel<V3>("tau_" + SystemName(name), Cols("tau_ext_" + name + "_", {"x", "y", "z"}), {"N m", "N m", "N m"}));
+    b.Connect(e->GetOutput<EstimatorHealth>(name == "proposed" ? "f_ext_health" : "observer_health"),
+              log.AddChannel<EstimatorHealth>("health_" + SystemName(name), Cols(name + "_", {"valid", "bad_samples", "singular"})));
     if (name == loop.observer_names.front()) {
       b.Connect(e->GetOutput<V6>("forces"), log.AddChannel<V6>("grf_est", Cols("grf_est_", {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z"}),
                                                                 {"N", "N", "N", "N", "N", "N"}));

@@ -1,0 +1,16 @@
+#pragma once
+// RMS error of a logged estimate against a logged reference after a start time:
+//   RMSE = sqrt(mean over rows with t >= t0 of (estimate - reference)^2).
+#include <string>
+
+#include "systems/framework/context.h"
+#include "systems/framework/log_sink.h"
+
+namespace braver {
+
+double LogRmse(const LogSink& log, const Context& ctx, const std::string& estimate, const std::string& reference,
+               double t0_s = 0.0);
+// RMS of one column about a constant (e.g. a lateral CoM deviation from the start value).
+double LogRms(const LogSink& log, const Context& ctx, const std::string& column, double about, double t0_s = 0.0);
+
+}  // namespace braver
