@@ -20,7 +20,7 @@ ImuModel::ImuModel(std::string name, const ImuConfig& config) : System(std::move
 }
 
 ImuModel::Noise ImuModel::FirstDraw() const {
-  Noise n{GaussianStream(config_.seed)};
+  Noise n{NormalSampler(config_.seed)};
   Draw(&n);
   return n;
 }

@@ -11,7 +11,7 @@
 // b_a, b_g are constant biases; n_a,k, n_g,k ~ N(0, diag(stddev^2)) are white, independent per
 // axis and per sample.
 //
-// Randomness: the noise stream (GaussianStream seeded with `seed`) and the current draw n_k are
+// Randomness: the noise stream (NormalSampler seeded with `seed`) and the current draw n_k are
 // discrete state in the Context. n_0 is drawn when the state is made and again by Initialize;
 // Update draws n_(k+1) (gyro x y z, then accelerometer x y z); the output only reads it, so it is
 // a pure function of state and input. Same seed, same samples; a fresh Context repeats a run.
@@ -33,7 +33,7 @@
 #include "plants/plant_ports.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
-#include "systems/sensors/gaussian_stream.h"
+#include "systems/primitives/normal_sampler.h"
 #include "systems/sensors/imu_sample.h"
 
 namespace braver {
@@ -53,7 +53,7 @@ class ImuModel final : public System {
   // The current noise draw and the stream it comes from (discrete state "noise").
   struct Noise {
     static constexpr const char* kTypeName = "ImuModel::Noise";
-    GaussianStream stream;
+    NormalSampler stream;
     Eigen::Vector3d gyro = Eigen::Vector3d::Zero();   // n_g,k, rad/s
     Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // n_a,k, m/s^2
   };

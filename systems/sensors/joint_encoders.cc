@@ -24,7 +24,7 @@ JointEncoders::JointEncoders(std::string name, const JointEncodersConfig& config
 }
 
 JointEncoders::Noise JointEncoders::FirstDraw() const {
-  Noise n{GaussianStream(config_.seed)};
+  Noise n{NormalSampler(config_.seed)};
   Draw(&n);
   return n;
 }

@@ -9,7 +9,7 @@
 // and per sample. The rate is not quantized (a drive reports a filtered velocity). With the
 // defaults (no noise, no quantization) the sample equals the true state exactly.
 //
-// Randomness: as in ImuModel, the stream (GaussianStream seeded with `seed`) and the current draw
+// Randomness: as in ImuModel, the stream (NormalSampler seeded with `seed`) and the current draw
 // are discrete state; n_0 is drawn when the state is made and by Initialize, Update draws n_(k+1)
 // (positions of joints 0..5, then rates 0..5); the output is a pure function of state and input.
 // Non-finite inputs propagate. No heap allocation per tick.
@@ -27,7 +27,7 @@
 #include "plants/plant_ports.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
-#include "systems/sensors/gaussian_stream.h"
+#include "systems/primitives/normal_sampler.h"
 #include "systems/sensors/joint_sample.h"
 
 namespace braver {
@@ -46,7 +46,7 @@ class JointEncoders final : public System {
   using Vector6 = Eigen::Matrix<double, 6, 1>;
   struct Noise {
     static constexpr const char* kTypeName = "JointEncoders::Noise";
-    GaussianStream stream;
+    NormalSampler stream;
     Vector6 position = Vector6::Zero();  // n_q,k, rad
     Vector6 velocity = Vector6::Zero();  // n_qd,k, rad/s
   };

@@ -3,6 +3,8 @@
 // that sizes everything).
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -12,28 +14,6 @@
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -49,9 +29,9 @@ TEST(ControllerAllocation, ControllerTickOnRecordedWalkingStatesAllocatesNothing
   auto d = b.Build();
   Simulator sim(*d);
   sim.AdvanceTo(1.0);  // warm-up: every contact set's QP solved at least once
-  const long before = g_allocations.load();
+  const long before = test::AllocationCount();
   sim.AdvanceTo(4.0);  // 1500 controller ticks through both single and double supports
-  EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations in 1500 controller ticks";
+  EXPECT_EQ(test::AllocationCount() - before, 0) << "heap allocations in 1500 controller ticks";
   const auto tau = sim.context().Get(controller.GetOutput<Eigen::Matrix<double, 6, 1>>("tau"));
   EXPECT_TRUE(tau.allFinite());
   EXPECT_GT(tau.norm(), 0.1);

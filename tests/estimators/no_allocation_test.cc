@@ -3,6 +3,8 @@
 // and counted around AdvanceTo. Also prints the cost of one 500 Hz tick of the estimators.
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
+
 #include <chrono>
 #include <cstdlib>
 #include <new>
@@ -13,34 +15,6 @@
 #include "systems/framework/simulator.h"
 #include "tests/estimators/estimator_test_util.h"
 
-namespace {
-long g_allocations = 0;
-}
-
-// The replaced operators below pair malloc with free; GCC cannot see that and warns.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -118,11 +92,11 @@ TEST(Estimators, TicksAllocateNothing) {
   Simulator sim(*diagram);
   sim.Initialize();
   sim.AdvanceTo(0.01);
-  const long before = g_allocations;
+  const long before = test::AllocationCount();
   const auto t0 = std::chrono::steady_clock::now();
   sim.AdvanceTo(2.01);  // 1000 samples of every block
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(sim.context().Get(est.GetOutput<V6>("wrench")).allFinite());
   EXPECT_TRUE(sim.context().Get(base.state()).q.allFinite());
   std::printf("[ measured ] one 2 ms tick of sources, model, proposed estimator, baseline and base state "

@@ -2,6 +2,8 @@
 // replaced in this test binary and counted around AdvanceTo.
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -11,27 +13,6 @@
 #include "systems/framework/simulator.h"
 #include "tests/framework/test_blocks.h"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  if (void* p = std::aligned_alloc(static_cast<std::size_t>(a), (n + static_cast<std::size_t>(a) - 1) / static_cast<std::size_t>(a) * static_cast<std::size_t>(a))) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -71,17 +52,17 @@ TEST(SimulatorAllocation, TwentyBlockDiagramTicksWithoutHeapAllocation) {
     return std::nullopt;
   });
   sim.Initialize();
-  const long before = g_allocations.load();
+  const long before = test::AllocationCount();
   const SimResult r = sim.AdvanceTo(10000 * 0.5e-3);  // 10,000 ticks
-  const long after = g_allocations.load();
+  const long after = test::AllocationCount();
   EXPECT_EQ(r.ticks, 10000);
   EXPECT_FALSE(r.stopped);
   EXPECT_EQ(after - before, 0) << "heap allocations during AdvanceTo";
   EXPECT_EQ(log.num_rows(sim.context().Of(log)), 2500);
   // The counter does count: making a context allocates.
-  const long c0 = g_allocations.load();
+  const long c0 = test::AllocationCount();
   { Simulator other(*d); }
-  EXPECT_GT(g_allocations.load(), c0);
+  EXPECT_GT(test::AllocationCount(), c0);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 // new is replaced in this test binary and counted around AdvanceTo.
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
+
 #include <cstdlib>
 #include <new>
 
@@ -23,34 +25,6 @@
 #include "systems/primitives/unit_delay.h"
 #include "systems/primitives/zero_order_hold.h"
 
-namespace {
-long g_allocations = 0;
-}
-
-// The replaced operators below pair malloc with free; GCC cannot see that and warns.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -94,10 +68,10 @@ TEST(Primitives, TicksAllocateNothing) {
   Simulator sim(*diagram);
   sim.Initialize();
   sim.AdvanceTo(0.01);
-  const long before = g_allocations;
+  const long before = test::AllocationCount();
   EXPECT_GT(before, 0);  // the counter sees the allocations of Build and the Context
   sim.AdvanceTo(5.0);    // 10^4 ticks, past every edge of the sources and many wraps of the ring
-  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(sim.context().Get(mux.y()).allFinite());
 }
 

@@ -3,6 +3,8 @@
 // AdvanceTo.
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -15,34 +17,6 @@
 #include "systems/sensors/imu_model.h"
 #include "systems/sensors/joint_encoders.h"
 
-namespace {
-long g_allocations = 0;
-}
-
-// The replaced operators below pair malloc with free; GCC cannot see that and warns.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const std::size_t al = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(al, (n + al - 1) / al * al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -100,9 +74,9 @@ TEST(Sensors, TicksAllocateNothing) {
   auto diagram = b.Build();
   Simulator sim(*diagram);
   sim.AdvanceTo(0.01);  // Initialize and a first few ticks
-  const long before = g_allocations;
+  const long before = test::AllocationCount();
   sim.AdvanceTo(1.0);
-  EXPECT_EQ(g_allocations - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_GT(log.num_rows(sim.context().Of(log)), 490);
 }
 
