@@ -55,13 +55,7 @@ void AngularAccelerationKf::Initialize(Context& ctx) const {
 }
 
 const AngularAccelerationKf::Memory& AngularAccelerationKf::Current(const Context& ctx) const {
-  StepCache<Memory>& c = ctx.scratch(cache_);
-  if (!c.valid || c.time != ctx.time()) {
-    Step(ctx, &c.next);
-    c.time = ctx.time();
-    c.valid = true;
-  }
-  return c.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void AngularAccelerationKf::Update(Context& ctx) const {

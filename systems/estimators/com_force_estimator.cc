@@ -48,13 +48,7 @@ void ComForceEstimator::Initialize(Context& ctx) const {
 }
 
 const ComForceEstimator::Memory& ComForceEstimator::Current(const Context& ctx) const {
-  StepCache<Memory>& c = ctx.scratch(cache_);
-  if (!c.valid || c.time != ctx.time()) {
-    Step(ctx, &c.next);
-    c.time = ctx.time();
-    c.valid = true;
-  }
-  return c.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void ComForceEstimator::Update(Context& ctx) const {

@@ -31,13 +31,7 @@ void ComTorqueEstimator::Initialize(Context& ctx) const {
 }
 
 const ComTorqueEstimator::Memory& ComTorqueEstimator::Current(const Context& ctx) const {
-  StepCache<Memory>& c = ctx.scratch(cache_);
-  if (!c.valid || c.time != ctx.time()) {
-    Step(ctx, &c.next);
-    c.time = ctx.time();
-    c.valid = true;
-  }
-  return c.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void ComTorqueEstimator::Update(Context& ctx) const {

@@ -42,13 +42,7 @@ void InteractionForceEstimator::Initialize(Context& ctx) const {
 }
 
 const InteractionForceEstimator::Memory& InteractionForceEstimator::Current(const Context& ctx) const {
-  StepCache<Memory>& c = ctx.scratch(cache_);
-  if (!c.valid || c.time != ctx.time()) {
-    Step(ctx, &c.next);
-    c.time = ctx.time();
-    c.valid = true;
-  }
-  return c.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void InteractionForceEstimator::Update(Context& ctx) const {

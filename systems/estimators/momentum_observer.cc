@@ -50,13 +50,7 @@ void MomentumObserver::Initialize(Context& ctx) const {
 }
 
 const MomentumObserver::Memory& MomentumObserver::Current(const Context& ctx) const {
-  StepCache<Memory>& c = ctx.scratch(cache_);
-  if (!c.valid || c.time != ctx.time()) {
-    Step(ctx, &c.next);
-    c.time = ctx.time();
-    c.valid = true;
-  }
-  return c.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void MomentumObserver::Update(Context& ctx) const {

@@ -17,6 +17,17 @@ struct StepCache {
   Memory next;         // the memory after the sample at `time`
   double time = 0.0;   // s
   bool valid = false;  // `next` is this sample's result
+
+  // This sample's result: step(&next) runs once per sample time t, later calls reuse it.
+  template <class StepFn>
+  const Memory& Get(double t, StepFn step) {
+    if (!valid || time != t) {
+      step(&next);
+      time = t;
+      valid = true;
+    }
+    return next;
+  }
 };
 
 }  // namespace braver

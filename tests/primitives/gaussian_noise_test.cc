@@ -9,7 +9,7 @@
 #include "systems/framework/simulator.h"
 #include "systems/primitives/constant.h"
 #include "systems/primitives/sine_source.h"
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

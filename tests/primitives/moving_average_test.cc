@@ -10,7 +10,7 @@
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
 #include "systems/primitives/sine_source.h"
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

@@ -10,7 +10,7 @@
 #include "systems/framework/simulator.h"
 #include "systems/primitives/gaussian_noise.h"
 #include "systems/primitives/low_pass_filter.h"
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

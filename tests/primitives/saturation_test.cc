@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

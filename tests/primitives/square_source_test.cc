@@ -6,7 +6,7 @@
 
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

@@ -8,7 +8,7 @@
 #include "systems/framework/simulator.h"
 #include "systems/primitives/gain.h"
 #include "systems/primitives/sine_source.h"
-#include "tests/primitives/primitives_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {

@@ -17,14 +17,14 @@
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
 #include "systems/sensors/register_sensor_blocks.h"
-#include "tests/sensors/sensors_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {
 
 using test::ExpectInputError;
 using test::Report;
-using Harness = test::SensorHarness<TorsoMotion, ImuSample>;
+using Harness = test::Harness<TorsoMotion, ImuSample>;
 
 ImuSample ReadOnce(const ImuConfig& c, const TorsoMotion& m) {
   ImuModel imu("imu", c);

@@ -12,14 +12,14 @@
 
 #include "systems/framework/block_registry.h"
 #include "systems/sensors/register_sensor_blocks.h"
-#include "tests/sensors/sensors_test_util.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {
 
 using test::ExpectInputError;
 using test::Report;
-using Harness = test::SensorHarness<RobotState, JointSample>;
+using Harness = test::Harness<RobotState, JointSample>;
 using V6 = Eigen::Matrix<double, 6, 1>;
 
 RobotState RandomState(std::mt19937_64& rng) {

@@ -1,5 +1,6 @@
 #pragma once
-// Helpers for the sensor block tests.
+// Helpers for the block tests of primitives and sensors: error-message checks, a harness that
+// drives a one-input block without a diagram, and a "[ measured ]" printout.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -20,16 +21,18 @@ void ExpectInputError(F f, const std::vector<std::string>& parts) {
     ADD_FAILURE() << "no InputError thrown; expected one mentioning '" << parts.front() << "'";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    for (const auto& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+    for (const auto& p : parts)
+      EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
   }
 }
 
-// Drives a one-input block directly, without a diagram: Step(u) computes output 0 at the current
-// sample from u and the state, then runs Update (the Simulator's order within one sample).
+// Drives a block with one input of type In and a first output of type Out directly, without a
+// diagram: Step(u) computes the output at the current sample from u and the state, then runs
+// Update (the Simulator's order within one sample). For long runs of a block's own math.
 template <class In, class Out>
-class SensorHarness {
+class Harness {
  public:
-  explicit SensorHarness(const System& block) : block_(block), ctx_(block, &time_) {
+  explicit Harness(const System& block) : block_(block), ctx_(block, &time_) {
     ctx_.set_input_source(0, &u_);
     block_.Initialize(ctx_);
   }
@@ -41,6 +44,7 @@ class SensorHarness {
     time_ += block_.period();
     return y;
   }
+  Context& context() { return ctx_; }
 
  private:
   const System& block_;
@@ -51,7 +55,7 @@ class SensorHarness {
 
 // Prints a measured number so that it shows in the test log.
 inline void Report(const std::string& what, double value) {
-  std::printf("[ measured ] %s = %.6g\n", what.c_str(), value);
+  std::printf("[ measured ] %s = %.3e\n", what.c_str(), value);
   ::testing::Test::RecordProperty(what, std::to_string(value));
 }
 
