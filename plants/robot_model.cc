@@ -231,6 +231,7 @@ int RobotModel::nv() const { return impl_->nv; }
 int RobotModel::num_joints() const { return impl_->n; }
 int RobotModel::num_feet() const { return static_cast<int>(impl_->foot_body.size()); }
 double RobotModel::total_mass() const { return impl_->urdf.total_mass(); }
+double RobotModel::gravity() const { return impl_->gravity; }
 const UrdfModel& RobotModel::urdf() const { return impl_->urdf; }
 const std::vector<std::string>& RobotModel::joint_names() const {
   return impl_->urdf.joint_names();

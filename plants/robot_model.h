@@ -55,6 +55,7 @@ class RobotModel {
   int num_joints() const;
   int num_feet() const;
   double total_mass() const;  // kg
+  double gravity() const;     // m/s^2, magnitude along world -z
   const UrdfModel& urdf() const;
   const std::vector<std::string>& joint_names() const;  // q order
   const std::vector<std::string>& foot_names() const;   // links carrying the foot spheres

@@ -22,6 +22,8 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   freeze_after: 0.85       # fraction of the swing after which the target is held
   foot_radius: 0.022       # m
   touchdown_z: -0.002      # m, target height of the sphere bottom
+  lip_prediction: true     # lateral: LIP prediction of the touch-down state and H-LIP orbit feedback
+  k_y: 0.30                # s, lateral gain on the predicted velocity error (deadbeat ~ coth(w T_sw)/w)
 
 trunk:                     # eqs. 19-23 (systems/controllers/trunk_planner.h)
   com_height: -1           # m; <= 0: the CoM height of the initial stance

@@ -12,6 +12,7 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
                      std::to_string(c.max_width));
   }
   if (!(c.max_step > 0.0)) throw InputError("foot placement: max_step must be > 0 m");
+  if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
   gait_ = DeclareInput<GaitState>("gait");
@@ -41,18 +42,37 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
     if (mem.was_stance[i]) out->liftoff[i] = m.foot_position(i);  // this tick lifts off
     if (g.swing_progress[i] > config_.freeze_after && !mem.was_stance[i]) continue;  // held
     const double t_rem = (1.0 - g.swing_progress[i]) * g.swing_duration;
-    const Eigen::Vector2d c_td = c.head<2>() + cd.head<2>() * t_rem;
-    const Eigen::Vector2d v = cd.head<2>();
-    Eigen::Vector2d step = v * (0.5 * g.stance_duration) + config_.k_v * (v - vd.head<2>()) + config_.k_i * mem.integral;
+    const Eigen::Vector2d c_td = c.head<2>() + cd.head<2>() * t_rem, v = cd.head<2>();
+    const Eigen::Vector2d step = v * (0.5 * g.stance_duration) + config_.k_v * (v - vd.head<2>()) + config_.k_i * mem.integral;
     // Heading-frame clamps: forward/back length, lateral offset outward of the CoM.
-    double fwd = std::clamp(step.dot(heading), -config_.max_step, config_.max_step);
+    const double fwd = std::clamp(step.dot(heading), -config_.max_step, config_.max_step);
     const double side = i == 0 ? 1.0 : -1.0;
     double lat = side * config_.lateral_offset + step.dot(left);
+    const int j = 1 - i;  // the stance leg: laterally the CoM swings about it as a LIP
+    double lat_td = 0.0;  // m, LIP-predicted minus constant-velocity lateral CoM at touch-down
+    if (config_.lip_prediction && g.stance[j]) {
+      const Eigen::Vector3d ps = m.foot_position(j);
+      const double height = std::max(c.z() - (ps.z() - config_.foot_radius), 0.05);  // m, CoM over the contact
+      const double w = std::sqrt(m.gravity() / height);
+      const double y0 = (c.head<2>() - ps.head<2>()).dot(left), vy = v.dot(left);
+      const Eigen::Vector2d td = LipPredict(y0, vy, w, t_rem);
+      lat_td = td(0) - (y0 + vy * t_rem);
+      const double v_star = OrbitVelocity(config_.lateral_offset, w, g.swing_duration);
+      lat = side * config_.lateral_offset + config_.k_y * (td(1) - side * v_star - vd.head<2>().dot(left)) +
+            config_.k_i * mem.integral.dot(left);
+    }
     lat = side * std::clamp(side * lat, config_.min_width, config_.max_width);
-    const Eigen::Vector2d p = c_td + fwd * heading + lat * left;
+    const Eigen::Vector2d p = c_td + lat_td * left + fwd * heading + lat * left;
     out->touchdown[i] << p.x(), p.y(), config_.foot_radius + config_.touchdown_z;
   }
 }
+
+Eigen::Vector2d FootPlacement::LipPredict(double y0, double y_dot0, double omega, double t) {
+  const double ch = std::cosh(omega * t), sh = std::sinh(omega * t);
+  return {y0 * ch + y_dot0 * sh / omega, y0 * omega * sh + y_dot0 * ch};
+}
+
+double FootPlacement::OrbitVelocity(double w, double omega, double T_sw) { return omega * w * std::tanh(0.5 * omega * T_sw); }
 
 void FootPlacement::Update(Context& ctx) const {
   Memory& mem = ctx.mutable_state(memory_);

@@ -1,6 +1,7 @@
 #pragma once
-// FootPlacement: where each swing foot touches down (the paper's "foot point correction"), a
-// Raibert-style velocity feedback with a capture-point gain, in the ground plane:
+// FootPlacement: where each swing foot touches down (the paper's "foot point correction"), in
+// the ground plane. Forward (heading axis), a Raibert-style velocity feedback with a
+// capture-point gain:
 //   c_td  = c + c_dot t_rem                     (CoM predicted at touch-down, t_rem = swing time left)
 //   p_td  = c_td + c_dot T_st / 2 + k_v (c_dot - v_d) + k_i e_i + R_yaw [0, +-w, 0]'
 //   e_i   = integral of (c_dot - v_d) dt, clamped to |e_i| <= max_integral (removes the steady
@@ -10,10 +11,24 @@
 // inverted pendulum of height z0 the capture point is xi = c + c_dot / omega0 (omega0 =
 // sqrt(g / z0)); stepping at c_td + c_dot (T_st / 2 + k_v) puts the foot at the capture point
 // when T_st / 2 + k_v = 1 / omega0, so k_v ~ 1/omega0 - T_st/2 (about 0.09 s here) gives
-// deadbeat velocity correction; smaller k_v is gentler. The step is clamped to
-// |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral offset to
-// [min_width, max_width] outward of the CoM so that the feet never cross. The target is frozen
-// after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
+// deadbeat velocity correction; smaller k_v is gentler.
+// Lateral (with lip_prediction, the default, and the other foot in stance): laterally the CoM of
+// a point-foot biped moves as a linear inverted pendulum about the stance foot p_s (measured in
+// closed loop: y_ddot = 19.5 (y - p_s), correlation 0.89; forward it does not, the torso's pitch
+// control dominates). With y0, y_dot0 the lateral CoM offset and velocity from p_s now and
+// omega = sqrt(g / (c_z - ground)):
+//   y_td     = y0 cosh(omega t_rem) + y_dot0 sinh(omega t_rem) / omega          (LIP, eq. of motion
+//   y_dot_td = y0 omega sinh(omega t_rem) + y_dot0 cosh(omega t_rem)             y_ddot = omega^2 y)
+//   p_td,lat = p_s + y_td +- w + k_y (y_dot_td -+ v* - v_d,lat) + k_i e_i,lat
+//   v*       = omega w tanh(omega T_sw / 2)      (the period-2 orbit: landing w beside the CoM
+//              moving towards the new foot at v*, the CoM comes back to w with -v* after T_sw)
+// the H-LIP step-to-step feedback (Xiong and Ames); k_y ~ coth(omega T_sw) / omega (deadbeat
+// for the LIP, 0.25-0.3 s here). Predicting the touch-down state from lift-off keeps the
+// target still during the swing even while the CoM accelerates, so the foot does not chase a
+// moving target after a push. Without lip_prediction the lateral axis uses the forward rule.
+// The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
+// offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
+// is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
 // foot_radius + touchdown_z.
 //
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
@@ -39,6 +54,8 @@ struct FootPlacementConfig {
   double freeze_after = 0.85;   // fraction of the swing after which the target is held
   double foot_radius = 0.022;   // m, foot sphere radius (the sphere centre is the foot point)
   double touchdown_z = -0.002;  // m, target height of the sphere's bottom (slightly into the ground)
+  bool lip_prediction = true;   // lateral: LIP prediction and P2-orbit feedback (see above), else as forward
+  double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
 };
 
 class FootPlacement final : public System {
@@ -50,6 +67,11 @@ class FootPlacement final : public System {
   InputPort<Eigen::Vector3d> command() const { return command_; }
   OutputPort<FootTargets> targets() const { return targets_; }
   void Update(Context& ctx) const override;
+
+  // The LIP y_ddot = omega^2 y from (y0, y_dot0) after t seconds: {y, y_dot} (m, m/s).
+  static Eigen::Vector2d LipPredict(double y0, double y_dot0, double omega, double t);
+  // v* of the symmetric period-2 lateral orbit with foot offset w (m) and single support T_sw (s).
+  static double OrbitVelocity(double w, double omega, double T_sw);
 
  private:
   struct Memory {

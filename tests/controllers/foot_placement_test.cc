@@ -28,6 +28,13 @@ RobotState Translating(const Vector3d& vel, double yaw = 0.0, const Vector2d& xy
   return test::MakeState(test::NominalJoints(), test::Rpy(0, 0, yaw), v, xy);
 }
 
+// The forward rule on both axes (lip_prediction off): what the formula tests below check.
+FootPlacementConfig ConstantVelocity() {
+  FootPlacementConfig c;
+  c.lip_prediction = false;
+  return c;
+}
+
 struct Harness {
   RobotState state;
   GaitState gait;  // both standing
@@ -96,7 +103,7 @@ TEST(FootPlacement, StanceFeetStayWhereTheyAre) {
 }
 
 TEST(FootPlacement, TouchdownFollowsTheDocumentedFormula) {
-  const FootPlacementConfig c;
+  const FootPlacementConfig c = ConstantVelocity();
   for (const double yaw : {0.0, 0.4, -2.0}) {
     for (const Vector3d& vel : {Vector3d(0.3, -0.1, 0.0), Vector3d(-0.2, 0.15, 0.05), Vector3d(0, 0, 0)}) {
       for (int leg : {kLeft, kRight}) {
@@ -121,7 +128,7 @@ TEST(FootPlacement, TouchdownFollowsTheDocumentedFormula) {
 // A capture-point check of the constants: at rest with zero command, the target is the
 // predicted CoM plus the lateral offset only.
 TEST(FootPlacement, AtRestStepsBesideTheCoM) {
-  Harness h;
+  Harness h(ConstantVelocity());
   h.Step();
   h.Swing(kRight, 0.5);
   const FootTargets& t = h.Step();
@@ -132,7 +139,7 @@ TEST(FootPlacement, AtRestStepsBesideTheCoM) {
 }
 
 TEST(FootPlacement, StepsAreClamped) {
-  const FootPlacementConfig c;
+  const FootPlacementConfig c = ConstantVelocity();
   struct Case {
     Vector3d vel;
     int leg;
@@ -193,7 +200,7 @@ TEST(FootPlacement, LiftoffIsRecordedAtTheSwingStart) {
 }
 
 TEST(FootPlacement, TargetIsFrozenAfterFreezeAfter) {
-  const FootPlacementConfig c;  // freeze_after 0.85
+  const FootPlacementConfig c = ConstantVelocity();  // freeze_after 0.85
   Harness h(c);
   h.Step();
   h.Swing(kRight, 0.80);
@@ -215,7 +222,7 @@ TEST(FootPlacement, TargetIsFrozenAfterFreezeAfter) {
 
 // e_i integrates (c_dot - v_d) over the walking ticks (period 2 ms), clamped to 0.3 m.
 TEST(FootPlacement, IntegralOfTheVelocityError) {
-  const FootPlacementConfig c;
+  const FootPlacementConfig c = ConstantVelocity();
   Harness h(c);
   const Vector3d vel(0.25, -0.1, 0.0), vd(0.05, 0.0, 0.0);
   h.state = Translating(vel);
@@ -248,7 +255,81 @@ TEST(FootPlacement, BadParametersThrow) {
   c = {};
   c.max_step = 0.0;
   EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.k_y = -0.1;
+  EXPECT_THROW(make(c), InputError);
   EXPECT_NO_THROW(make(FootPlacementConfig{}));
+}
+
+// y_ddot = omega^2 y by classical RK4 with `n` steps: an integration independent of the closed form.
+Vector2d Rk4Lip(Vector2d x, double omega, double t, int n = 2000) {
+  const double h = t / n, w2 = omega * omega;
+  auto f = [w2](const Vector2d& s) { return Vector2d(s(1), w2 * s(0)); };
+  for (int k = 0; k < n; ++k) {
+    const Vector2d k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2), k4 = f(x + h * k3);
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return x;
+}
+
+TEST(FootPlacement, LipPredictionIsTheSolutionOfThePendulum) {
+  for (const double omega : {4.4, 5.1}) {
+    for (const Vector2d x0 : {Vector2d(0.12, -0.3), Vector2d(-0.05, 0.8), Vector2d(0.0, 0.0)}) {
+      for (const double t : {0.0, 0.05, 0.18}) {
+        EXPECT_LT((FootPlacement::LipPredict(x0(0), x0(1), omega, t) - Rk4Lip(x0, omega, t)).norm(), 1e-12);
+      }
+    }
+  }
+}
+
+// Landing w beside the CoM with the CoM moving towards the new foot at v*, the pendulum returns
+// to w with the velocity reversed after the single support T_sw: the period-2 orbit.
+TEST(FootPlacement, OrbitVelocityClosesThePeriodTwoOrbit) {
+  for (const double w : {0.08, 0.12}) {
+    for (const double omega : {4.4, 5.1}) {
+      const double v = FootPlacement::OrbitVelocity(w, omega, 0.18);
+      EXPECT_GT(v, 0.0);
+      const Vector2d end = Rk4Lip(Vector2d(-w, v), omega, 0.18);
+      EXPECT_NEAR(end(0), -w, 1e-10);
+      EXPECT_NEAR(end(1), -v, 1e-10);
+    }
+  }
+}
+
+// The lateral target of the default (LIP) rule, evaluated here with the numerically integrated
+// pendulum about the stance foot: p_td,lat = p_s + y_td +- w + k_y (y_dot_td -+ v* - v_d,lat).
+TEST(FootPlacement, LateralTargetFollowsTheLipRule) {
+  const FootPlacementConfig c;
+  ASSERT_TRUE(c.lip_prediction);
+  for (const double yaw : {0.0, 0.7}) {
+    const Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
+    for (const double vy : {-0.4, 0.0, 0.6}) {
+      for (int leg : {kLeft, kRight}) {
+        Harness h(c);
+        const Vector2d vw = 0.1 * heading + vy * left;
+        const Vector3d vel(vw.x(), vw.y(), 0.0), vd(0.05 * heading.x(), 0.05 * heading.y(), 0.0);
+        h.state = Translating(vel, yaw, Vector2d(0.2, -0.1));
+        h.command = vd;
+        h.Step();
+        const double progress = 0.3, t_rem = (1 - progress) * 0.18;
+        h.Swing(leg, progress);
+        const FootTargets& t = h.Step();
+        const int st = 1 - leg;
+        const Vector3d com = h.model.com_position(), ps = h.model.foot_position(st);
+        const double omega = std::sqrt(9.81 / (com.z() - (ps.z() - c.foot_radius)));
+        const Vector2d td = Rk4Lip(Vector2d((com - ps).head<2>().dot(left), vy), omega, t_rem);
+        const double side = leg == kLeft ? 1.0 : -1.0;
+        const double v_star = FootPlacement::OrbitVelocity(c.lateral_offset, omega, 0.18);
+        const double lat = side * std::clamp(side * (side * c.lateral_offset + c.k_y * (td(1) - side * v_star)), c.min_width,
+                                             c.max_width);
+        const double expected_lat = ps.head<2>().dot(left) + td(0) + lat;
+        EXPECT_NEAR(t.touchdown[leg].head<2>().dot(left), expected_lat, 1e-9) << "yaw " << yaw << " vy " << vy << " leg " << leg;
+        // Forward: the constant-velocity rule as before.
+        const double fwd = std::clamp(0.1 * 0.11 + c.k_v * 0.05, -c.max_step, c.max_step);
+        EXPECT_NEAR(t.touchdown[leg].head<2>().dot(heading), (com.head<2>() + vw * t_rem).dot(heading) + fwd, 1e-9);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST_P(Push, RecoversWithinTheHardwareTime) {
   EXPECT_LE(p.recovery_s, 1.8);
 }
 
-INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 40.0, 0.5}));
+INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 70.0, 0.8}));
 
 TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
   WalkOptions o = Options(0.05, 3.0);
