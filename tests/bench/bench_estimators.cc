@@ -1,38 +1,242 @@
-// Cost of the sensors and estimators per 500 Hz tick (issue 5): the same 5 s walk with and
-// without the IMU, encoders, base state estimator and the proposed disturbance estimator;
-// counter us_per_tick of each, and BM_EstimatorsPerTick's estimators_us = the difference
-// measured in one run (median of repetitions is what to quote).
+// The estimators' cost per 500 Hz tick (issue 5; goal: all estimators together <= 10 us).
+//
+// The estimators' inputs (the robot state, the commanded torques, the gait, the IMU and encoder
+// samples) are recorded at every 2 ms tick of a real walk (WalkOptions{}: 0.05 m/s, noiseless
+// sensors), then replayed into the estimator blocks alone, one tick per benchmark iteration
+// (one Simulator::AdvanceTo of 2 ms on a diagram whose base step is 2 ms), timed with
+// steady_clock around that call only:
+//   BM_AllEstimators    the proposed disturbance estimator (BuildDisturbanceEstimator, eqs.
+//                       2-18, moving average on), the GM baseline at its default 10 Hz
+//                       (BuildBaselineEstimator; what `--estimator gm` adds to the walk) and the
+//                       base state estimator: the goal figure
+//   BM_PaperObservers   the same with the paper's comparison set side by side (`--observers
+//                       proposed,gm:100,gm:10,gm:5,gm:1,gm:0.1`) and the base state estimator
+//   BM_Proposed, BM_Baseline, BM_BaseState   each alone
+//   BM_ReplayOnly       the replay source alone (framework and copying of the inputs: a floor
+//                       included in every figure above)
+// Counters: median_us and p99_us over the ticks timed; the Time column is their mean.
+//
+// Not included: the controller's RobotModel update (M, h, Jacobians, CoM, centroidal terms at
+// the state). The controller computes it once per tick and shares it with the estimators as a
+// ModelView; here it is computed between the timed calls (see ModelRing). The base state
+// estimator's own leg kinematics (it cannot use the controller's model, which reads its output)
+// are included.
+//
+// Run: ./braver bench estimators --benchmark_repetitions=5 (or build/tests/bench/bench_estimators).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
-#include "diagrams/walk_run.h"
+#include "diagrams/walk_loop.h"
+#include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/proposed_estimator.h"
+#include "systems/framework/diagram_builder.h"
+#include "systems/framework/simulator.h"
+#include "systems/sensors/imu_model.h"
+#include "systems/sensors/joint_encoders.h"
 
+namespace braver {
 namespace {
 
-double WallPerTick(bool sensors) {
-  braver::WalkOptions o;
-  o.duration_s = 5.0;
-  o.sensors = sensors;
-  const auto a = std::chrono::steady_clock::now();
-  const braver::WalkResult r = braver::RunWalk(o);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-  benchmark::DoNotOptimize(r.summary.mean_speed_x);
-  return 1e6 * s / (o.duration_s / 2e-3);
+constexpr double kDt = 2e-3;  // s, the estimators' period
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// What the estimators read at one tick of the walk.
+struct Inputs {
+  RobotState state;  // the plant's true state (the controller's model is evaluated at it)
+  Vector6 tau = Vector6::Zero();  // commanded joint torques, N m
+  GaitState gait;
+  ImuSample imu;
+  JointSample joints;
+};
+
+// The inputs at every tick of `seconds` of the default walk (sensors on, truth to the controller).
+std::vector<Inputs> RecordInputs(double seconds) {
+  WalkOptions o;
+  o.duration_s = seconds;
+  WalkLoop loop = BuildWalkLoop(o);
+  const auto* imu = static_cast<const ImuModel*>(loop.diagram->FindChild("imu"));
+  const auto* encoders = static_cast<const JointEncoders*>(loop.diagram->FindChild("encoders"));
+  const OutputPort<GaitState> gait = loop.controller->GetOutput<GaitState>("gait");
+  Simulator sim(*loop.diagram);
+  sim.Initialize();
+  std::vector<Inputs> rec;
+  const long n = static_cast<long>(seconds / kDt);
+  for (long k = 0; k < n; ++k) {
+    const DiagramContext& c = sim.context();
+    const RobotState& x = c.Get(loop.plant->state());
+    if (!x.q.allFinite() || !x.v.allFinite() || x.q[2] < 0.15) break;  // fell: keep what was recorded
+    rec.push_back({c.Get(loop.plant->state()), c.Get(loop.tau), c.Get(gait), c.Get(imu->sample()),
+                   c.Get(encoders->sample())});
+    sim.AdvanceTo((k + 1) * kDt);
+  }
+  return rec;
 }
 
-void BM_EstimatorsPerTick(benchmark::State& state) {
-  double with = 0, without = 0;
-  for (auto _ : state) {
-    without = WallPerTick(false);
-    with = WallPerTick(true);
-  }
-  state.counters["loop_us_per_tick_without"] = without;
-  state.counters["loop_us_per_tick_with"] = with;
-  state.counters["estimators_us"] = with - without;
+const std::vector<Inputs>& Recorded() {
+  // 6 s of walking; the first second (standing, first steps) is dropped.
+  static const std::vector<Inputs> r = [] {
+    std::vector<Inputs> all = RecordInputs(6.0);
+    const long skip = static_cast<long>(1.0 / kDt);
+    if (static_cast<long>(all.size()) < skip + 250)
+      throw std::runtime_error("bench_estimators: the walk fell after " + std::to_string(all.size() * kDt) + " s");
+    if (all.size() * kDt < 6.0 - kDt / 2)
+      std::fprintf(stderr, "bench_estimators: the walk fell after %.2f s; replaying that\n", all.size() * kDt);
+    return std::vector<Inputs>(all.begin() + skip, all.end());
+  }();
+  return r;
 }
+
+// Two robot models updated by the benchmark loop outside the timed region. Simulator::AdvanceTo
+// from t_k to t_{k+1} uses the outputs computed at t_k (they are cached by the blocks) and ends
+// by computing the outputs at t_{k+1}: so before that call, the model of tick k + 1 is written
+// into the other slot while slot k % 2 still holds tick k's.
+struct ModelRing {
+  explicit ModelRing(const RobotModel& prototype)
+      : models{RobotModel(prototype.urdf()), RobotModel(prototype.urdf())},
+        q(Eigen::VectorXd::Zero(13)),
+        v(Eigen::VectorXd::Zero(12)) {}
+  void Set(long tick, const RobotState& x) {
+    q = x.q;
+    v = x.v;
+    models[tick % 2].Update(q, v);
+  }
+  RobotModel models[2];
+  Eigen::VectorXd q, v;
+};
+
+// Plays back the recorded inputs, the k-th sample giving those of tick k mod n, and the model of
+// tick k from the ring.
+class InputsReplay final : public System {
+ public:
+  InputsReplay(std::string name, const std::vector<Inputs>& inputs, const ModelRing& ring)
+      : System(std::move(name)), inputs_(inputs), ring_(ring) {
+    DeclarePeriod(kDt);
+    model_ = DeclareOutput<ModelView>("model", "", &InputsReplay::CalcModel, {});
+    tau_ = DeclareOutput<Vector6>("tau", "N m", &InputsReplay::CalcTau, {});
+    gait_ = DeclareOutput<GaitState>("gait", "", &InputsReplay::CalcGait, {});
+    imu_ = DeclareOutput<ImuSample>("imu", "", &InputsReplay::CalcImu, {});
+    joints_ = DeclareOutput<JointSample>("joints", "", &InputsReplay::CalcJoints, {});
+    index_ = DeclareState<long>("index", 0L);
+  }
+  std::string kind() const override { return "InputsReplay"; }
+  OutputPort<ModelView> model() const { return model_; }
+  OutputPort<Vector6> tau() const { return tau_; }
+  OutputPort<GaitState> gait() const { return gait_; }
+  OutputPort<ImuSample> imu() const { return imu_; }
+  OutputPort<JointSample> joints() const { return joints_; }
+  void Update(Context& ctx) const override { ++ctx.mutable_state(index_); }
+
+ private:
+  const Inputs& At(const Context& ctx) const {
+    return inputs_[static_cast<size_t>(ctx.state(index_)) % inputs_.size()];
+  }
+  void CalcModel(const Context& ctx, ModelView* out) const { out->model = &ring_.models[ctx.state(index_) % 2]; }
+  void CalcTau(const Context& ctx, Vector6* out) const { *out = At(ctx).tau; }
+  void CalcGait(const Context& ctx, GaitState* out) const { *out = At(ctx).gait; }
+  void CalcImu(const Context& ctx, ImuSample* out) const { *out = At(ctx).imu; }
+  void CalcJoints(const Context& ctx, JointSample* out) const { *out = At(ctx).joints; }
+
+  const std::vector<Inputs>& inputs_;
+  const ModelRing& ring_;
+  OutputPort<ModelView> model_;
+  OutputPort<Vector6> tau_;
+  OutputPort<GaitState> gait_;
+  OutputPort<ImuSample> imu_;
+  OutputPort<JointSample> joints_;
+  StateIndex<long> index_;
+};
+
+// Which estimators a benchmark ticks: "proposed", "gm:<Hz>", "base".
+std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, const RobotModel& prototype,
+                                         const ModelRing& ring) {
+  DiagramBuilder b("estimators");
+  b.SetBaseStep(kDt);
+  auto& in = b.Add<InputsReplay>("replay", Recorded(), ring);
+  for (const std::string& w : which) {
+    if (w == "base") {
+      auto& base = b.Add<BaseStateEstimator>("base_state_estimator", prototype);
+      b.Connect(in.imu(), base.imu());
+      b.Connect(in.joints(), base.joints());
+      b.Connect(in.gait(), base.gait());
+      continue;
+    }
+    std::unique_ptr<Diagram> est;
+    if (w == "proposed") {
+      est = BuildDisturbanceEstimator();  // moving average on
+    } else {
+      BaselineEstimatorConfig c;
+      c.observer.cutoff_hz = std::stod(w.substr(3));
+      std::string name = "gm" + w.substr(3);
+      std::replace(name.begin(), name.end(), '.', '_');
+      est = BuildBaselineEstimator(c, name);
+    }
+    auto& e = b.Add(std::move(est));
+    b.Connect(in.model(), e.GetInput<ModelView>("model"));
+    b.Connect(in.tau(), e.GetInput<Vector6>("tau"));
+    b.Connect(in.gait(), e.GetInput<GaitState>("gait"));
+    if (w == "proposed") b.Connect(in.imu(), e.GetInput<ImuSample>("imu"));
+  }
+  return b.Build();
+}
+
+double Percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+void TimeTicks(benchmark::State& state, const std::vector<std::string>& which) {
+  const std::vector<Inputs>& rec = Recorded();
+  const RobotModel prototype(UrdfModel::BraverUrdfPath());
+  ModelRing ring(prototype);
+  const std::unique_ptr<Diagram> diagram = BuildEstimators(which, prototype, ring);
+  Simulator sim(*diagram);
+  long k = 0;
+  ring.Set(0, rec[0].state);
+  sim.Initialize();
+  auto tick = [&] {
+    ring.Set(k + 1, rec[static_cast<size_t>(k + 1) % rec.size()].state);
+    const auto a = std::chrono::steady_clock::now();
+    sim.AdvanceTo((k + 1) * kDt);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    ++k;
+    return s;
+  };
+  for (int i = 0; i < 250; ++i) tick();  // warm-up: 0.5 s
+  std::vector<double> us;
+  us.reserve(1 << 20);
+  for (auto _ : state) {
+    const double s = tick();
+    state.SetIterationTime(s);
+    us.push_back(1e6 * s);
+  }
+  state.counters["median_us"] = Percentile(us, 0.5);
+  state.counters["p99_us"] = Percentile(us, 0.99);
+}
+
+void BM_AllEstimators(benchmark::State& s) { TimeTicks(s, {"proposed", "gm:10", "base"}); }
+void BM_PaperObservers(benchmark::State& s) {
+  TimeTicks(s, {"proposed", "gm:100", "gm:10", "gm:5", "gm:1", "gm:0.1", "base"});
+}
+void BM_Proposed(benchmark::State& s) { TimeTicks(s, {"proposed"}); }
+void BM_Baseline(benchmark::State& s) { TimeTicks(s, {"gm:10"}); }
+void BM_BaseState(benchmark::State& s) { TimeTicks(s, {"base"}); }
+void BM_ReplayOnly(benchmark::State& s) { TimeTicks(s, {}); }
 
 }  // namespace
+}  // namespace braver
 
-BENCHMARK(BM_EstimatorsPerTick)->Iterations(1)->Unit(benchmark::kMillisecond);
+// 2500 ticks timed per run, after 250 of warm-up (the 5 s recording wraps around once).
+BENCHMARK(braver::BM_AllEstimators)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_PaperObservers)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_Proposed)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_Baseline)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_BaseState)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_ReplayOnly)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
