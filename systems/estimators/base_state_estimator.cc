@@ -12,15 +12,20 @@
 namespace braver {
 
 namespace {
-constexpr int kMeas = 14;  // per foot: 3 relative position, 3 velocity, 1 height
+
+// The prototype's URDF, after checking that it is a biped the filter is written for.
+const UrdfModel& BipedUrdf(const std::string& block, const RobotModel& prototype) {
+  if (prototype.nv() != 12 || prototype.num_feet() != 2)
+    throw InputError(block + ": needs a biped model with nv = 12 and 2 feet; the model has nv = " +
+                     std::to_string(prototype.nv()) + " and " + std::to_string(prototype.num_feet()) + " feet");
+  return prototype.urdf();
 }
+
+}  // namespace
 
 BaseStateEstimator::BaseStateEstimator(std::string name, const RobotModel& prototype,
                                        const BaseStateEstimatorConfig& config)
-    : System(std::move(name)), prototype_(prototype), config_(config) {
-  if (prototype.nv() != 12 || prototype.num_feet() != 2)
-    throw InputError(this->name() + ": needs a biped model with nv = 12 and 2 feet; the model has nv = " +
-                     std::to_string(prototype.nv()) + " and " + std::to_string(prototype.num_feet()) + " feet");
+    : System(std::move(name)), config_(config), kinematics_(BipedUrdf(this->name(), prototype)) {
   const BaseStateEstimatorConfig& c = config_;
   CheckPeriod(*this, c.period_s, true);
   CheckPositive(*this, "gravity", c.gravity, "m/s^2");
@@ -45,30 +50,58 @@ BaseStateEstimator::BaseStateEstimator(std::string name, const RobotModel& proto
   trust_ = DeclareOutput<Eigen::Vector2d>("trust", "", &BaseStateEstimator::CalcTrust, all);
   health_ = DeclareOutput<EstimatorHealth>("health", "", &BaseStateEstimator::CalcHealth, all);
   memory_ = DeclareState<Memory>("memory", Memory{});
-  scratch_ = DeclareScratch<Scratch>("model", [this] {
-    return Scratch{RobotModel(prototype_.urdf()), Eigen::VectorXd::Zero(13), Eigen::VectorXd::Zero(12),
-                   Memory{}};
-  });
+  cache_ = DeclareScratch<StepCache<Memory>>("step", [] { return StepCache<Memory>{}; });
 }
 
 void BaseStateEstimator::Initialize(Context& ctx) const {
   ctx.mutable_state(memory_) = Memory{};
-  ctx.scratch(scratch_).valid = false;
+  ctx.scratch(cache_).valid = false;
 }
 
 const BaseStateEstimator::Memory& BaseStateEstimator::Current(const Context& ctx) const {
-  Scratch& s = ctx.scratch(scratch_);
-  if (!s.valid || s.time != ctx.time()) {
-    Step(ctx, &s.next);
-    s.time = ctx.time();
-    s.valid = true;
-  }
-  return s.next;
+  return ctx.scratch(cache_).Get(ctx.time(), [&](Memory* next) { Step(ctx, next); });
 }
 
 void BaseStateEstimator::Update(Context& ctx) const {
   ctx.mutable_state(memory_) = Current(ctx);
-  ctx.scratch(scratch_).valid = false;
+  ctx.scratch(cache_).valid = false;
+}
+
+template <int M>
+void BaseStateEstimator::CorrectAxis(int axis, const Eigen::Vector3d rel[2], const Eigen::Vector3d vrel[2],
+                                     const double scale[2], Eigen::Vector4d* y, Eigen::Matrix4d* p) const {
+  // Rows per foot i: s_i - p = rel_i, v = -vrel_i, and on the z axis s_i = foot radius.
+  const BaseStateEstimatorConfig& c = config_;
+  Eigen::Matrix<double, M, 4> h = Eigen::Matrix<double, M, 4>::Zero();
+  Eigen::Matrix<double, M, 1> z, r;
+  constexpr int rows = M / 2;
+  for (int i = 0; i < 2; ++i) {
+    const int o = rows * i;
+    h(o, 0) = -1.0;
+    h(o, 2 + i) = 1.0;
+    z[o] = rel[i][axis];
+    r[o] = c.kinematic_position_noise * c.kinematic_position_noise * std::sqrt(scale[i]);
+    h(o + 1, 1) = 1.0;
+    z[o + 1] = -vrel[i][axis];
+    r[o + 1] = c.kinematic_velocity_noise * c.kinematic_velocity_noise * scale[i];
+    if constexpr (rows == 3) {
+      h(o + 2, 2 + i) = 1.0;
+      z[o + 2] = foot_radius_[i];
+      r[o + 2] = c.foot_height_noise * c.foot_height_noise * scale[i];
+    }
+  }
+  const Eigen::Matrix<double, M, 4> hp = h * *p;
+  Eigen::Matrix<double, M, M> s = hp * h.transpose();
+  s.diagonal() += r;
+  // K = P H' S^-1 (S = L L'), solved one column of H P at a time (small unrolled solves).
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(s);
+  Eigen::Matrix<double, 4, M> k;
+  for (int j = 0; j < 4; ++j) k.row(j) = llt.solve(hp.col(j)).transpose();
+  *y += k * (z - h * *y);
+  // Joseph form.
+  const Eigen::Matrix4d ikh = Eigen::Matrix4d::Identity() - k * h;
+  const Eigen::Matrix4d pn = ikh * *p * ikh.transpose() + k * r.asDiagonal() * k.transpose();
+  *p = 0.5 * (pn + pn.transpose());
 }
 
 void BaseStateEstimator::Step(const Context& ctx, Memory* next) const {
@@ -91,24 +124,13 @@ void BaseStateEstimator::Step(const Context& ctx, Memory* next) const {
   const Eigen::Vector3d omega = rot * imu.angular_rate;
 
   // Leg kinematics relative to the torso origin, in world axes.
-  Scratch& s = ctx.scratch(scratch_);
-  s.q.setZero();
-  s.q[3] = quat.w();
-  s.q[4] = quat.x();
-  s.q[5] = quat.y();
-  s.q[6] = quat.z();
-  s.q.tail<6>() = joints.q;
-  s.v.setZero();
-  s.v.head<3>() = omega;
-  s.v.tail<6>() = joints.qd;
-  s.model.Update(s.q, s.v);
-  const Vector12 v12 = s.v;
+  LegKinematics::Feet feet;
+  kinematics_.Compute(rot, joints.q, &feet);
   Eigen::Vector3d rel[2], vrel[2];
   double trust[2];
   for (int i = 0; i < 2; ++i) {
-    rel[i] = s.model.foot_position(i);
-    const Eigen::Matrix<double, 3, 12> jac = s.model.foot_jacobian(i);
-    vrel[i] = jac * v12;
+    rel[i] = feet.r[i];
+    vrel[i] = omega.cross(rel[i]) + feet.jacobian[i] * joints.qd;
     trust[i] = ContactTrust(gait, i, c.trust_window);
   }
   next->trust = Eigen::Vector2d(trust[0], trust[1]);
@@ -118,59 +140,36 @@ void BaseStateEstimator::Step(const Context& ctx, Memory* next) const {
     next->x.setZero();
     next->x.head<3>() = Eigen::Vector3d(c.initial_xy.x(), c.initial_xy.y(), z);
     for (int i = 0; i < 2; ++i) next->x.segment<3>(6 + 3 * i) = next->x.head<3>() + rel[i];
-    next->p.setZero();
-    next->p.diagonal().head<3>().setConstant(1e-6);
-    next->p.diagonal().segment<3>(3).setConstant(1e-4);
-    next->p.diagonal().tail<6>().setConstant(1e-6);
+    for (Eigen::Matrix4d& p : next->p) p = Eigen::Vector4d(1e-6, 1e-4, 1e-6, 1e-6).asDiagonal();
     next->started = true;
   } else {
-    // Predict with the IMU acceleration.
     const Eigen::Vector3d a = rot * imu.specific_force + Eigen::Vector3d(0.0, 0.0, -c.gravity);
-    Vector12 x = mem.x;
-    x.head<3>() += mem.x.segment<3>(3) * dt + 0.5 * dt * dt * a;
-    x.segment<3>(3) += a * dt;
-    Matrix12 f = Matrix12::Identity();
-    f.block<3, 3>(0, 3) = dt * Eigen::Matrix3d::Identity();
-    Matrix12 q = Matrix12::Zero();
+    double scale[2];
+    for (int i = 0; i < 2; ++i) scale[i] = 1.0 + (1.0 - trust[i]) * (c.untrusted_scale - 1.0);
+    const Eigen::Vector3d p_step = mem.x.segment<3>(3) * dt + 0.5 * dt * dt * a;
     const double sa2 = c.accel_noise * c.accel_noise;
     const double dt2 = dt * dt;
-    for (int k = 0; k < 3; ++k) {
-      q(k, k) = sa2 * dt2 * dt2 / 4.0;
-      q(k, 3 + k) = q(3 + k, k) = sa2 * dt2 * dt / 2.0;
-      q(3 + k, 3 + k) = sa2 * dt2;
+    for (int axis = 0; axis < 3; ++axis) {
+      // This axis's state y = (p, v, s_0, s_1) and its covariance.
+      Eigen::Vector4d y(mem.x[axis] + p_step[axis], mem.x[3 + axis] + a[axis] * dt, mem.x[6 + axis], mem.x[9 + axis]);
+      Eigen::Matrix4d p = mem.p[axis];
+      // Predict: P = F P F' + Q with F = [1 dt; 0 1] on (p, v): row 0 gets dt row 1, then column 0
+      // dt column 1.
+      p.row(0) += dt * p.row(1);
+      p.col(0) += dt * p.col(1);
+      p(0, 0) += sa2 * dt2 * dt2 / 4.0;
+      p(0, 1) += sa2 * dt2 * dt / 2.0;
+      p(1, 0) += sa2 * dt2 * dt / 2.0;
+      p(1, 1) += sa2 * dt2;
+      for (int i = 0; i < 2; ++i) p(2 + i, 2 + i) += c.foot_drift * c.foot_drift * dt * scale[i];
+      if (axis < 2) {
+        CorrectAxis<4>(axis, rel, vrel, scale, &y, &p);
+      } else {
+        CorrectAxis<6>(axis, rel, vrel, scale, &y, &p);
+      }
+      for (int k = 0; k < 4; ++k) next->x[3 * k + axis] = y[k];
+      next->p[axis] = p;
     }
-    double scale[2];
-    for (int i = 0; i < 2; ++i) {
-      scale[i] = 1.0 + (1.0 - trust[i]) * (c.untrusted_scale - 1.0);
-      for (int k = 0; k < 3; ++k) q(6 + 3 * i + k, 6 + 3 * i + k) = c.foot_drift * c.foot_drift * dt * scale[i];
-    }
-    Matrix12 p = f * mem.p * f.transpose() + q;
-
-    // Correct with the legs.
-    Eigen::Matrix<double, kMeas, 12> h = Eigen::Matrix<double, kMeas, 12>::Zero();
-    Eigen::Matrix<double, kMeas, 1> z, r;
-    for (int i = 0; i < 2; ++i) {
-      const int o = 7 * i;
-      const int foot = 6 + 3 * i;
-      h.block<3, 3>(o, 0) = -Eigen::Matrix3d::Identity();
-      h.block<3, 3>(o, foot) = Eigen::Matrix3d::Identity();
-      z.segment<3>(o) = rel[i];
-      r.segment<3>(o).setConstant(c.kinematic_position_noise * c.kinematic_position_noise * std::sqrt(scale[i]));
-      h.block<3, 3>(o + 3, 3) = Eigen::Matrix3d::Identity();
-      z.segment<3>(o + 3) = -vrel[i];
-      r.segment<3>(o + 3).setConstant(c.kinematic_velocity_noise * c.kinematic_velocity_noise * scale[i]);
-      h(o + 6, foot + 2) = 1.0;
-      z[o + 6] = foot_radius_[i];
-      r[o + 6] = c.foot_height_noise * c.foot_height_noise * scale[i];
-    }
-    Eigen::Matrix<double, kMeas, kMeas> sm = h * p * h.transpose();
-    sm.diagonal() += r;
-    const Eigen::Matrix<double, 12, kMeas> k = sm.llt().solve(h * p).transpose();
-    x += k * (z - h * x);
-    const Matrix12 ikh = Matrix12::Identity() - k * h;
-    p = ikh * p * ikh.transpose() + k * r.asDiagonal() * k.transpose();
-    next->x = x;
-    next->p = 0.5 * (p + p.transpose());
   }
   next->out.q.head<3>() = next->x.head<3>();
   next->out.q[3] = quat.w();

@@ -20,10 +20,15 @@
 //     (the relative-position rows by its square root: kinematics hold in swing too).
 //   Contact trust from the gait phase (ContactTrust): 0 in swing, ramping 0 -> 1 over the first
 //   and last `trust_window` of the stance phase (touch-down and lift-off), 1 when standing.
-// The kinematics come from this block's own RobotModel (made from the prototype's URDF),
-// evaluated at q = (0, R, theta), v = (omega, 0, theta_dot): foot_position(i) is then R r_i and
-// J_i v the foot velocity relative to the torso origin. (The controller's ModelView cannot be
-// used: it is computed from this block's output.)
+// The kinematics come from LegKinematics (the prototype's URDF chain at R and theta): R r_i and
+// the foot velocity relative to the torso origin omega x R r_i + R J_theta,i theta_dot, which is
+// RobotModel's J_i v at q = (0, R, theta), v = (omega, 0, theta_dot). (The controller's ModelView
+// cannot be used: it is computed from this block's output.)
+// Per axis: F, H, Q, R and the initial P couple no two world axes (x, y, z), so the filter is
+// run as three exact 4-state filters, one per axis a, on (p_a, v_a, s_0,a, s_1,a) with that
+// axis's rows (4 on x and y, 6 on z with the foot heights); P is kept per axis (the cross-axis
+// terms of the 12 x 12 covariance are zero). The covariance update uses the Joseph form,
+// P = (I - K H) P (I - K H)' + K R K', symmetrized.
 // First sample: p = (initial_xy, z) with z such that the lower foot touches the ground, v = 0,
 // s_i from the kinematics. A non-finite IMU or encoder sample holds the output and freezes the
 // filter (health.bad_samples counts them); the next finite sample resumes with one prediction
@@ -44,6 +49,8 @@
 
 #include "plants/plant_ports.h"
 #include "plants/robot_model.h"
+#include "systems/estimators/leg_kinematics.h"
+#include "systems/estimators/step_cache.h"
 #include "systems/controllers/controller_types.h"
 #include "systems/estimators/estimator_health.h"
 #include "systems/estimators/imu_reading.h"
@@ -69,19 +76,19 @@ struct BaseStateEstimatorConfig {
 class BaseStateEstimator final : public System {
  public:
   using Vector12 = Eigen::Matrix<double, 12, 1>;
-  using Matrix12 = Eigen::Matrix<double, 12, 12>;
 
   struct Memory {
     static constexpr const char* kTypeName = "BaseStateEstimator::Memory";
-    Vector12 x = Vector12::Zero();
-    Matrix12 p = Matrix12::Identity();
+    Vector12 x = Vector12::Zero();  // (p, v, s_0, s_1), m and m/s, world
+    // Covariance of axis a's (p_a, v_a, s_0,a, s_1,a).
+    Eigen::Matrix4d p[3] = {Eigen::Matrix4d::Identity(), Eigen::Matrix4d::Identity(), Eigen::Matrix4d::Identity()};
     RobotState out;  // the last output
     Eigen::Vector2d trust = Eigen::Vector2d::Zero();
     bool started = false;
     EstimatorHealth health;
   };
 
-  // `prototype` gives the URDF; each Context gets its own RobotModel copy of it.
+  // `prototype` gives the URDF (its leg kinematics; it need not outlive the block).
   BaseStateEstimator(std::string name, const RobotModel& prototype, const BaseStateEstimatorConfig& config = {});
   std::string kind() const override { return "BaseStateEstimator"; }
 
@@ -97,21 +104,19 @@ class BaseStateEstimator final : public System {
   void Update(Context& ctx) const override;
 
  private:
-  struct Scratch {
-    RobotModel model;
-    Eigen::VectorXd q, v;  // preallocated (13, 12)
-    Memory next;           // this sample's Step result (see StepCache: the same scheme)
-    double time = 0.0;
-    bool valid = false;
-  };
   void Step(const Context& ctx, Memory* next) const;
+  // The leg correction of one axis's filter (M rows: 4 on x, y; 6 on z) on its state y and P.
+  template <int M>
+  void CorrectAxis(int axis, const Eigen::Vector3d rel[2], const Eigen::Vector3d vrel[2], const double scale[2],
+                   Eigen::Vector4d* y, Eigen::Matrix4d* p) const;
+  // This sample's Step result (computed once per sample, see StepCache).
   const Memory& Current(const Context& ctx) const;
   void CalcState(const Context& ctx, RobotState* out) const;
   void CalcTrust(const Context& ctx, Eigen::Vector2d* out) const;
   void CalcHealth(const Context& ctx, EstimatorHealth* out) const;
 
-  const RobotModel& prototype_;
   BaseStateEstimatorConfig config_;
+  LegKinematics kinematics_;
   double foot_radius_[2] = {0.0, 0.0};
   InputPort<ImuReading> imu_;
   InputPort<JointReading> joints_;
@@ -120,7 +125,7 @@ class BaseStateEstimator final : public System {
   OutputPort<Eigen::Vector2d> trust_;
   OutputPort<EstimatorHealth> health_;
   StateIndex<Memory> memory_;
-  StateIndex<Scratch> scratch_;
+  StateIndex<StepCache<Memory>> cache_;
 };
 
 }  // namespace braver
