@@ -19,26 +19,29 @@ AngularAccelerationKf::AngularAccelerationKf(std::string name, const AngularAcce
   CheckPositive(*this, "initial_omega_dot_stddev", c.initial_omega_dot_stddev, "rad/s^2");
   DeclarePeriod(c.period_s);
   const double dt = c.period_s;
-  const Eigen::Matrix3d i3 = Eigen::Matrix3d::Identity();
-  f_.setIdentity();
-  f_.block<3, 3>(0, 3) = dt * i3;
-  f_.block<3, 3>(0, 6) = 0.5 * dt * dt * i3;
-  f_.block<3, 3>(3, 6) = dt * i3;
-  h_.setZero();
-  h_.block<3, 3>(0, 0) = i3;
-  h_.block<3, 3>(3, 3) = i3;
+  f1_ << 1.0, dt, 0.5 * dt * dt,  //
+      0.0, 1.0, dt,                //
+      0.0, 0.0, 1.0;
+  h1_ << 1.0, 0.0, 0.0,  //
+      0.0, 1.0, 0.0;
   const double jerk = dt * c.max_angular_jerk;
-  q_.setZero();
-  q_.block<3, 3>(0, 0) = c.phi_process_noise * c.phi_process_noise * i3;
-  q_.block<3, 3>(3, 3) = c.omega_process_noise * c.omega_process_noise * i3;
-  q_.block<3, 3>(6, 6) = (jerk * jerk + c.omega_dot_process_noise * c.omega_dot_process_noise) * i3;
-  r_.setZero();
-  r_.block<3, 3>(0, 0) = c.attitude_noise * c.attitude_noise * i3;
-  r_.block<3, 3>(3, 3) = c.gyro_noise * c.gyro_noise * i3;
-  p0_.setZero();
-  p0_.block<3, 3>(0, 0) = r_.block<3, 3>(0, 0);
-  p0_.block<3, 3>(3, 3) = r_.block<3, 3>(3, 3);
-  p0_.block<3, 3>(6, 6) = c.initial_omega_dot_stddev * c.initial_omega_dot_stddev * i3;
+  q1_ = Eigen::Vector3d(c.phi_process_noise * c.phi_process_noise, c.omega_process_noise * c.omega_process_noise,
+                        jerk * jerk + c.omega_dot_process_noise * c.omega_dot_process_noise)
+            .asDiagonal();
+  r1_ = Eigen::Vector2d(c.attitude_noise * c.attitude_noise, c.gyro_noise * c.gyro_noise).asDiagonal();
+  p01_ = Eigen::Vector3d(c.attitude_noise * c.attitude_noise, c.gyro_noise * c.gyro_noise,
+                         c.initial_omega_dot_stddev * c.initial_omega_dot_stddev)
+             .asDiagonal();
+  // The 9-state matrices: each entry of the per-axis one times I (state index 3 component + axis).
+  auto kron = [](const auto& small, auto* big) {
+    big->setZero();
+    for (int i = 0; i < small.rows(); ++i)
+      for (int j = 0; j < small.cols(); ++j) big->template block<3, 3>(3 * i, 3 * j).diagonal().setConstant(small(i, j));
+  };
+  kron(f1_, &f_);
+  kron(h1_, &h_);
+  kron(q1_, &q_);
+  kron(r1_, &r_);
 
   imu_ = DeclareInput<ImuReading>("imu");
   omega_dot_ = DeclareOutput<Eigen::Vector3d>("omega_dot", "rad/s^2", &AngularAccelerationKf::CalcOmegaDot,
@@ -77,37 +80,46 @@ void AngularAccelerationKf::Step(const Context& ctx, Memory* next) const {
   if (!mem.started) {
     next->x.setZero();
     next->x.segment<3>(3) = omega_meas;
-    next->p = p0_;
+    next->p = p01_;
     next->r_prev = imu.rotation;
     next->started = next->have_attitude = true;
     next->health.valid = false;
     return;
   }
-  // Predict (eq. 11 with B U folded into Q, eqs. 15-16).
-  const Vector9 x_pred = f_ * mem.x;
-  const Matrix9 p_pred = f_ * mem.p * f_.transpose() + q_;
-  // Measurement: phi relative to the previous measured attitude, and omega.
-  Eigen::Matrix<double, 6, 1> z;
-  Eigen::Matrix<double, 6, 6> r = r_;
+  // Per axis a, on y_a = (phi_a, omega_a, omega_dot_a): x viewed as the 3 x 3 matrix X with
+  // X(a, component) = x[3 component + a], so that the rows of X are the axes' states.
+  using Matrix3 = Eigen::Matrix3d;
+  const Eigen::Map<const Matrix3> x_prev(mem.x.data());
+  // Predict (eq. 11 with B U folded into Q, eqs. 15-16): y = F1 y, P = F1 P F1' + Q1.
+  const Matrix3 x_pred = x_prev * f1_.transpose();
+  const Matrix3 p_pred = f1_ * mem.p * f1_.transpose() + q1_;
+  // Measurement: phi relative to the previous measured attitude, and omega (columns of Z).
+  Eigen::Matrix<double, 3, 2> z;
+  Eigen::Matrix2d r = r1_;
   if (mem.have_attitude) {
-    z.head<3>() = RotationVector(imu.rotation * mem.r_prev.transpose());
+    z.col(0) = RotationVector(imu.rotation * mem.r_prev.transpose());
   } else {
-    z.head<3>() = x_pred.head<3>();                     // no attitude difference across a gap:
-    r.block<3, 3>(0, 0) *= 1e12;                        // update with the gyro only
+    z.col(0) = x_pred.col(0);  // no attitude difference across a gap:
+    r(0, 0) *= 1e12;           // update with the gyro only
   }
-  z.tail<3>() = omega_meas;
-  const Eigen::Matrix<double, 6, 6> s = h_ * p_pred * h_.transpose() + r;
-  const Eigen::Matrix<double, 9, 6> k = (s.llt().solve(h_ * p_pred)).transpose();
-  next->x = x_pred + k * (z - h_ * x_pred);
-  const Matrix9 ikh = Matrix9::Identity() - k * h_;
+  z.col(1) = omega_meas;
+  const Eigen::Matrix2d s = h1_ * p_pred * h1_.transpose() + r;
+  // K = P H1' S^-1, one column of H1 P at a time (small unrolled solves).
+  const Eigen::Matrix<double, 2, 3> hp = h1_ * p_pred;
+  const Eigen::LLT<Eigen::Matrix2d> llt(s);
+  Eigen::Matrix<double, 3, 2> k;
+  for (int j = 0; j < 3; ++j) k.row(j) = llt.solve(hp.col(j)).transpose();
+  Eigen::Map<Matrix3> x_next(next->x.data());
+  x_next = x_pred + (z - x_pred * h1_.transpose()) * k.transpose();
+  const Matrix3 ikh = Matrix3::Identity() - k * h1_;
   next->p = ikh * p_pred * ikh.transpose() + k * r * k.transpose();
   // Re-base phi on the attitude just measured.
-  next->x.head<3>() -= z.head<3>();
+  x_next.col(0) -= z.col(0);
   if (!mem.have_attitude) {
-    next->x.head<3>().setZero();
-    next->p.topRows<3>().setZero();
-    next->p.leftCols<3>().setZero();
-    next->p.block<3, 3>(0, 0) = r_.block<3, 3>(0, 0);
+    x_next.col(0).setZero();
+    next->p.row(0).setZero();
+    next->p.col(0).setZero();
+    next->p(0, 0) = r1_(0, 0);
   }
   next->r_prev = imu.rotation;
   next->have_attitude = true;

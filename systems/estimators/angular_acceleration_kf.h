@@ -21,7 +21,10 @@
 // differences of phi matter and the filter is linear, the state's phi is kept relative to the
 // latest measured attitude (re-based after every update), so it stays small however far the
 // robot turns. The first sample initializes X = (0, omega, 0).
-// The covariance update uses the Joseph form. A non-finite IMU reading holds the outputs,
+// F, H, Q and R act on each world axis alike (F = F1 (x) I, ..., the state ordered by component,
+// then axis), and so does the prior: the filter runs as three 3-state filters on
+// (phi_a, omega_a, omega_dot_a) that share one 3 x 3 covariance P1 and gain (the 9 x 9 P is
+// P1 (x) I exactly). The covariance update uses the Joseph form. A non-finite IMU reading holds the outputs,
 // freezes the filter and counts health.bad_samples; the next finite reading re-initializes phi's
 // reference (omega and omega_dot are kept).
 //
@@ -64,7 +67,7 @@ class AngularAccelerationKf final : public System {
   struct Memory {
     static constexpr const char* kTypeName = "AngularAccelerationKf::Memory";
     Vector9 x = Vector9::Zero();  // (phi relative to r_prev, omega, omega_dot), world
-    Matrix9 p = Matrix9::Identity();
+    Eigen::Matrix3d p = Eigen::Matrix3d::Identity();  // P1: covariance of each axis's (phi, omega, omega_dot)
     Eigen::Matrix3d r_prev = Eigen::Matrix3d::Identity();  // the last measured attitude
     bool started = false;  // x holds a filtered state (omega, omega_dot)
     bool have_attitude = false;  // r_prev is the previous sample's attitude
@@ -79,7 +82,7 @@ class AngularAccelerationKf final : public System {
   OutputPort<Eigen::Vector3d> omega() const { return omega_; }
   OutputPort<EstimatorHealth> health() const { return health_; }
   const AngularAccelerationKfConfig& config() const { return config_; }
-  // The matrices of eqs. 13-14 and the noise covariances.
+  // The matrices of eqs. 13-14 and the noise covariances (9-state; the filter runs per axis).
   const Matrix9& F() const { return f_; }
   const Eigen::Matrix<double, 6, 9>& H() const { return h_; }
   const Matrix9& Q() const { return q_; }
@@ -97,9 +100,13 @@ class AngularAccelerationKf final : public System {
   void CalcHealth(const Context& ctx, EstimatorHealth* out) const;
 
   AngularAccelerationKfConfig config_;
-  Matrix9 f_, q_, p0_;
+  Matrix9 f_, q_;
   Eigen::Matrix<double, 6, 9> h_;
   Eigen::Matrix<double, 6, 6> r_;
+  // Per axis: F1, H1, Q1, R1 and the prior P1 at the first sample.
+  Eigen::Matrix3d f1_, q1_, p01_;
+  Eigen::Matrix<double, 2, 3> h1_;
+  Eigen::Matrix2d r1_;
   InputPort<ImuReading> imu_;
   OutputPort<Eigen::Vector3d> omega_dot_, omega_;
   OutputPort<EstimatorHealth> health_;
