@@ -1,6 +1,9 @@
 #pragma once
 // RMS error of a logged estimate against a logged reference after a start time:
 //   RMSE = sqrt(mean over rows with t >= t0 of (estimate - reference)^2).
+// LogRmseToMovingAverage compares with the reference passed through the causal moving average
+// of eq. 18 (y_k = mean of the last `window` samples, fewer at the start): the error an
+// estimator adds beyond its moving average's own delay and gain.
 #include <string>
 
 #include "systems/framework/context.h"
@@ -10,6 +13,8 @@ namespace braver {
 
 double LogRmse(const LogSink& log, const Context& ctx, const std::string& estimate, const std::string& reference,
                double t0_s = 0.0);
+double LogRmseToMovingAverage(const LogSink& log, const Context& ctx, const std::string& estimate,
+                              const std::string& reference, int window, double t0_s = 0.0);
 // RMS of one column about a constant (e.g. a lateral CoM deviation from the start value).
 double LogRms(const LogSink& log, const Context& ctx, const std::string& column, double about, double t0_s = 0.0);
 

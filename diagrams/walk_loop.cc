@@ -192,6 +192,14 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(encoders.sample(), base.joints());
   b.Connect(controller.GetOutput<GaitState>("gait"), base.gait());
   b.Connect(o.estimated_state ? base.state() : plant.state(), controller.GetInput<RobotState>("state"));
+  // The observers' model: at the estimated state (proprioceptive), shared with the controller
+  // when the controller reads the estimate too.
+  OutputPort<ModelView> observer_model = controller.GetOutput<ModelView>("model");
+  if (!o.estimated_state && !o.observers_on_controller_state) {
+    auto& rm = b.Add<RobotModelBlock>("observer_model", *loop.model, T);
+    b.Connect(base.state(), rm.state());
+    observer_model = rm.model();
+  }
 
   std::vector<std::string> observers = o.observers;
   const std::string chosen = o.estimator == "proposed" ? "proposed" : "gm:" + [&] {
@@ -213,6 +221,8 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
       DisturbanceEstimatorConfig c;
       c.period_s = T;
       c.moving_average = o.moving_average;
+      // The Kalman filter's gyro noise R follows the IMU's when that is larger (eq. 32's test).
+      c.kf.gyro_noise = std::max(c.kf.gyro_noise, o.imu.gyro_noise_stddev.maxCoeff());
       est = BuildDisturbanceEstimator(c, SystemName(name));
     } else {
       BaselineEstimatorConfig c;
@@ -221,7 +231,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
       est = BuildBaselineEstimator(c, SystemName(name));
     }
     auto& e = b.Add(std::move(est));
-    b.Connect(controller.GetOutput<ModelView>("model"), e.GetInput<ModelView>("model"));
+    b.Connect(observer_model, e.GetInput<ModelView>("model"));
     b.Connect(controller.GetOutput<Eigen::Matrix<double, 6, 1>>("tau"), e.GetInput<Eigen::Matrix<double, 6, 1>>("tau"));
     b.Connect(controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
     if (obs == "proposed") b.Connect(imu_out, e.GetInput<ImuSample>("imu"));

@@ -39,6 +39,10 @@ struct WalkOptions {
   bool moving_average = true;        // eq. 18 in the proposed estimator
   bool compensation = false;         // feed the chosen estimate to the trunk planner (eq. 21)
   bool estimated_state = false;      // the controller reads the base state estimator, not the truth
+  // What the disturbance observers' robot model (M, h, J, CoM, momentum) is evaluated at:
+  // false (default): the base state estimator's state (IMU + encoders + leg odometry), i.e. the
+  // observers are proprioceptive whatever the controller reads; true: the controller's state.
+  bool observers_on_controller_state = false;
   // Fault injection for tests: the IMU sample is NaN during [start, start + duration).
   double imu_nan_start_s = -1.0, imu_nan_duration_s = 0.0;
 };

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <deque>
 #include <numbers>
 
@@ -64,6 +65,33 @@ TEST(MovingAverage, WindowOfOnePeriodGivesTheMean) {
   }
   test::Report("moving average (window = one period) max |mean - offset|", max_err);
   EXPECT_LT(max_err, 1e-12);
+}
+
+// The price of the window on a slow signal, in closed form: for u = A sin(w t) sampled at dt,
+// the filter's frequency response is H = (1/W) sum_{k<W} e^{-i w k dt} (gain 0.935, delay
+// (W-1) dt / 2 = 0.199 s for W = 200 at 0.5 Hz), so once full the error y - u has RMS
+// A |1 - H| / sqrt(2): 0.60 A. This is the floor of the paper's estimator on the 2 s sines of
+// Sec. IV-A with N = 200 (4.23 N of a 10 N force, 1.06 N m of a 2.5 N m torque).
+TEST(MovingAverage, ErrorOnASlowSineIsTheClosedFormOfItsFrequencyResponse) {
+  const double A = 10.0, f = 0.5, dt = 0.002, w = 2.0 * std::numbers::pi * f;
+  const int window = 200;
+  std::complex<double> H = 0.0;
+  for (int k = 0; k < window; ++k) H += std::polar(1.0 / window, -w * k * dt);
+  const double expected = A * std::abs(1.0 - H) / std::sqrt(2.0);
+  MovingAverage<1> m("maf", window, dt);
+  test::Harness<V1, V1> h(m);
+  double sum = 0.0;
+  long n = 0;
+  const long periods = 5, per = std::lround(1.0 / (f * dt));
+  for (long k = 0; k < window + periods * per; ++k) {
+    const double u = A * std::sin(w * k * dt), y = h.Step(V1(u))[0];
+    if (k >= window) sum += (y - u) * (y - u), ++n;
+  }
+  const double rmse = std::sqrt(sum / n);
+  test::Report("moving average W = 200 on a 10 sin(pi t): RMSE", rmse);
+  EXPECT_NEAR(std::abs(H), 0.935, 5e-4);
+  EXPECT_NEAR(rmse, expected, 1e-9);
+  EXPECT_NEAR(rmse, 4.23, 0.01);
 }
 
 // 10^7 samples of an input with a large offset: the output stays within 1e-9 of the exactly
