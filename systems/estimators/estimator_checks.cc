@@ -8,18 +8,25 @@
 
 namespace braver {
 
+namespace {
+
+// 0 when every entry of m is finite, NaN otherwise (NaN * 0 and inf * 0 are NaN): one vectorized
+// pass without branches, where allFinite() tests entry by entry.
+template <class Derived>
+double ZeroIfFinite(const Eigen::MatrixBase<Derived>& m) {
+  return (m.array() * 0.0).sum();
+}
+
+}  // namespace
+
 bool ModelIsFinite(const RobotModel* m) {
   if (m == nullptr) return false;
-  if (!m->q().allFinite() || !m->v().allFinite() || !m->mass_matrix().allFinite() ||
-      !m->bias_forces().allFinite() || !m->com_position().allFinite() ||
-      !m->com_velocity().allFinite() || !m->centroidal_inertia().allFinite() ||
-      !m->centroidal_momentum().allFinite() || !m->torso_position().allFinite() ||
-      !m->torso_rotation().allFinite())
-    return false;
-  for (int i = 0; i < m->num_feet(); ++i) {
-    if (!m->foot_position(i).allFinite() || !m->foot_jacobian(i).allFinite()) return false;
-  }
-  return true;
+  double zero = ZeroIfFinite(m->q()) + ZeroIfFinite(m->v()) + ZeroIfFinite(m->mass_matrix()) +
+                ZeroIfFinite(m->bias_forces()) + ZeroIfFinite(m->com_position()) + ZeroIfFinite(m->com_velocity()) +
+                ZeroIfFinite(m->centroidal_inertia()) + ZeroIfFinite(m->centroidal_momentum()) +
+                ZeroIfFinite(m->torso_position()) + ZeroIfFinite(m->torso_rotation());
+  for (int i = 0; i < m->num_feet(); ++i) zero += ZeroIfFinite(m->foot_position(i)) + ZeroIfFinite(m->foot_jacobian(i));
+  return zero == 0.0;
 }
 
 bool ImuIsFinite(const ImuReading& imu) {
@@ -53,17 +60,19 @@ Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg, bool at_c
   for (int b = foot.body; b > 0 && depth < kMaxDepth; b = bodies[b].parent) chain[depth++] = b;
   const Eigen::VectorXd& q = model.q();
   const Eigen::Vector3d down(0.0, 0.0, -foot.radius);
-  Eigen::Matrix3d rot = model.torso_rotation();  // body frame to world, walking down the chain
+  // Walking down the chain: rot is the frame of joint b (its parent body's frame times the
+  // joint's fixed rotation), whose axis in world is rot times the axis (the joint's own rotation
+  // leaves its axis unchanged); the body frame then turns by q about it.
+  Eigen::Matrix3d rot = model.torso_rotation();
   for (int k = depth - 1; k >= 0; --k) {
     const int b = chain[k];
     const UrdfJoint& j = bodies[b].joint;
-    rot = rot * j.parent_to_child.linear();
+    if (!j.parent_to_child.linear().isIdentity(0.0)) rot = rot * j.parent_to_child.linear();
+    if (j.type != UrdfJointType::kRevolute && j.type != UrdfJointType::kContinuous) continue;
     const int col = b - 1;  // moving joint b - 1: q[7 + col], v[6 + col]
-    if (j.type == UrdfJointType::kRevolute || j.type == UrdfJointType::kContinuous) {
-      rot = rot * Eigen::AngleAxisd(q[7 + col], j.axis).toRotationMatrix();
-      const int c = col - 3 * leg;  // column within the leg's block
-      if (c >= 0 && c < 3) jac.col(c) += (rot * j.axis).cross(down);
-    }
+    const int c = col - 3 * leg;  // column within the leg's block
+    if (c >= 0 && c < 3) jac.col(c) += (rot * j.axis).cross(down);
+    if (k > 0) rot = rot * Eigen::AngleAxisd(q[7 + col], j.axis).toRotationMatrix();
   }
   return jac.transpose();
 }
