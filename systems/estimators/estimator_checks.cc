@@ -67,7 +67,7 @@ Eigen::Matrix3d LegJacobianTranspose(const RobotModel& model, int leg, bool at_c
   for (int k = depth - 1; k >= 0; --k) {
     const int b = chain[k];
     const UrdfJoint& j = bodies[b].joint;
-    if (!j.parent_to_child.linear().isIdentity(0.0)) rot = rot * j.parent_to_child.linear();
+    rot = rot * j.parent_to_child.linear();
     if (j.type != UrdfJointType::kRevolute && j.type != UrdfJointType::kContinuous) continue;
     const int col = b - 1;  // moving joint b - 1: q[7 + col], v[6 + col]
     const int c = col - 3 * leg;  // column within the leg's block
