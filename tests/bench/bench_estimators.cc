@@ -1,10 +1,10 @@
 // The estimators' cost per 500 Hz tick (issue 5; goal: all estimators together <= 10 us).
 //
-// The estimators' inputs (the robot state, the commanded torques, the gait, the IMU and encoder
-// samples) are recorded at every 2 ms tick of a real walk (WalkOptions{}: 0.05 m/s, noiseless
-// sensors), then replayed into the estimator blocks alone, one tick per benchmark iteration
-// (one Simulator::AdvanceTo of 2 ms on a diagram whose base step is 2 ms), timed with
-// steady_clock around that call only:
+// The estimators' inputs (the state their robot model is evaluated at, the commanded torques,
+// the gait, the IMU and encoder samples) are recorded at every 2 ms tick of a real walk
+// (WalkOptions{}: 0.05 m/s, noiseless sensors), then replayed into the estimator blocks alone,
+// one tick per benchmark iteration (one Simulator::AdvanceTo of 2 ms on a diagram whose base step
+// is 2 ms), timed with steady_clock around that call only:
 //   BM_AllEstimators    the proposed disturbance estimator (BuildDisturbanceEstimator, eqs.
 //                       2-18, moving average on), the GM baseline at its default 10 Hz
 //                       (BuildBaselineEstimator; what `--estimator gm` adds to the walk) and the
@@ -14,13 +14,19 @@
 //   BM_Proposed, BM_Baseline, BM_BaseState   each alone
 //   BM_ReplayOnly       the replay source alone (framework and copying of the inputs: a floor
 //                       included in every figure above)
-// Counters: median_us and p99_us over the ticks timed; the Time column is their mean.
+//   BM_AllEstimatorsWithModel   BM_AllEstimators plus the observers' own RobotModel update at the
+//                       base state estimate (see below)
+// Counters: median_us and p99_us over the ticks timed; the Time column is their mean (the CPU
+// column also counts the untimed model updates between ticks).
 //
-// Not included: the controller's RobotModel update (M, h, Jacobians, CoM, centroidal terms at
-// the state). The controller computes it once per tick and shares it with the estimators as a
-// ModelView; here it is computed between the timed calls (see ModelRing). The base state
-// estimator's own leg kinematics (it cannot use the controller's model, which reads its output)
-// are included.
+// Not included (but in BM_AllEstimatorsWithModel): the robot model the observers read (M, h,
+// Jacobians, CoM, centroidal terms: a RobotModel update). When the controller and the observers
+// read the same state (`--state estimated`, or `--observer-state controller`) the controller
+// computes it once per tick and shares it as a ModelView; in the walk's default wiring (controller
+// on the truth, observers proprioceptive) the walk evaluates a second one for the observers at
+// the base state estimate ("observer_model"). Here it is computed between the timed calls (see
+// ModelRing), at the state the walk's observers read. The base state estimator's own leg
+// kinematics (it cannot use a model of its own output) are included.
 //
 // Run: ./braver bench estimators --benchmark_repetitions=5 (or build/tests/bench/bench_estimators).
 #include <benchmark/benchmark.h>
@@ -34,6 +40,7 @@
 #include <vector>
 
 #include "diagrams/walk_loop.h"
+#include "systems/controllers/robot_model_block.h"
 #include "systems/estimators/base_state_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/framework/diagram_builder.h"
@@ -49,20 +56,24 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // What the estimators read at one tick of the walk.
 struct Inputs {
-  RobotState state;  // the plant's true state (the controller's model is evaluated at it)
+  RobotState state;  // the state the walk's observers evaluate their robot model at
   Vector6 tau = Vector6::Zero();  // commanded joint torques, N m
   GaitState gait;
   ImuSample imu;
   JointSample joints;
 };
 
-// The inputs at every tick of `seconds` of the default walk (sensors on, truth to the controller).
+// The inputs at every tick of `seconds` of the default walk (sensors on, truth to the controller,
+// observers on the base state estimate).
 std::vector<Inputs> RecordInputs(double seconds) {
   WalkOptions o;
   o.duration_s = seconds;
   WalkLoop loop = BuildWalkLoop(o);
   const auto* imu = static_cast<const ImuModel*>(loop.diagram->FindChild("imu"));
   const auto* encoders = static_cast<const JointEncoders*>(loop.diagram->FindChild("encoders"));
+  const auto* base = static_cast<const BaseStateEstimator*>(loop.diagram->FindChild("base_state_estimator"));
+  const OutputPort<RobotState> observed =
+      o.estimated_state || !o.observers_on_controller_state ? base->state() : loop.plant->state();
   const OutputPort<GaitState> gait = loop.controller->GetOutput<GaitState>("gait");
   Simulator sim(*loop.diagram);
   sim.Initialize();
@@ -72,7 +83,7 @@ std::vector<Inputs> RecordInputs(double seconds) {
     const DiagramContext& c = sim.context();
     const RobotState& x = c.Get(loop.plant->state());
     if (!x.q.allFinite() || !x.v.allFinite() || x.q[2] < 0.15) break;  // fell: keep what was recorded
-    rec.push_back({c.Get(loop.plant->state()), c.Get(loop.tau), c.Get(gait), c.Get(imu->sample()),
+    rec.push_back({c.Get(observed), c.Get(loop.tau), c.Get(gait), c.Get(imu->sample()),
                    c.Get(encoders->sample())});
     sim.AdvanceTo((k + 1) * kDt);
   }
@@ -153,20 +164,30 @@ class InputsReplay final : public System {
   StateIndex<long> index_;
 };
 
-// Which estimators a benchmark ticks: "proposed", "gm:<Hz>", "base".
+// Which estimators a benchmark ticks: "proposed", "gm:<Hz>", "base"; and "model": the observers'
+// model evaluated in the tick at the base state estimate (RobotModelBlock, as the walk does) instead
+// of the ring's.
 std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, const RobotModel& prototype,
                                          const ModelRing& ring) {
   DiagramBuilder b("estimators");
   b.SetBaseStep(kDt);
   auto& in = b.Add<InputsReplay>("replay", Recorded(), ring);
+  OutputPort<ModelView> model = in.model();
   for (const std::string& w : which) {
     if (w == "base") {
       auto& base = b.Add<BaseStateEstimator>("base_state_estimator", prototype);
       b.Connect(in.imu(), base.imu());
       b.Connect(in.joints(), base.joints());
       b.Connect(in.gait(), base.gait());
-      continue;
+      if (std::find(which.begin(), which.end(), "model") != which.end()) {
+        auto& rm = b.Add<RobotModelBlock>("observer_model", prototype, kDt);
+        b.Connect(base.state(), rm.state());
+        model = rm.model();
+      }
     }
+  }
+  for (const std::string& w : which) {
+    if (w == "base" || w == "model") continue;
     std::unique_ptr<Diagram> est;
     if (w == "proposed") {
       est = BuildDisturbanceEstimator();  // moving average on
@@ -178,7 +199,7 @@ std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, 
       est = BuildBaselineEstimator(c, name);
     }
     auto& e = b.Add(std::move(est));
-    b.Connect(in.model(), e.GetInput<ModelView>("model"));
+    b.Connect(model, e.GetInput<ModelView>("model"));
     b.Connect(in.tau(), e.GetInput<Vector6>("tau"));
     b.Connect(in.gait(), e.GetInput<GaitState>("gait"));
     if (w == "proposed") b.Connect(in.imu(), e.GetInput<ImuSample>("imu"));
@@ -228,6 +249,7 @@ void BM_Proposed(benchmark::State& s) { TimeTicks(s, {"proposed"}); }
 void BM_Baseline(benchmark::State& s) { TimeTicks(s, {"gm:10"}); }
 void BM_BaseState(benchmark::State& s) { TimeTicks(s, {"base"}); }
 void BM_ReplayOnly(benchmark::State& s) { TimeTicks(s, {}); }
+void BM_AllEstimatorsWithModel(benchmark::State& s) { TimeTicks(s, {"base", "model", "proposed", "gm:10"}); }
 
 }  // namespace
 }  // namespace braver
@@ -239,4 +261,5 @@ BENCHMARK(braver::BM_Proposed)->Iterations(2500)->UseManualTime()->Unit(benchmar
 BENCHMARK(braver::BM_Baseline)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_BaseState)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_ReplayOnly)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_AllEstimatorsWithModel)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();
