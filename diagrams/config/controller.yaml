@@ -15,6 +15,7 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)
   k_i: 0.15                # (-), gain on the integrated velocity error (m)
   max_integral: 0.4        # m
+  integral_band: 0.15      # m/s, integrate only while the error low-passed over T/2 is within this
   lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
   min_width: 0.05          # m, feet never closer than this to the CoM laterally
   max_width: 0.30          # m

@@ -32,6 +32,7 @@ RobotState Translating(const Vector3d& vel, double yaw = 0.0, const Vector2d& xy
 FootPlacementConfig ConstantVelocity() {
   FootPlacementConfig c;
   c.lip_prediction = false;
+  c.integral_band = 1e9;  // always integrate
   return c;
 }
 
@@ -242,6 +243,30 @@ TEST(FootPlacement, IntegralOfTheVelocityError) {
   const FootTargets& t2 = h.Step();
   EXPECT_LT((t2.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, sat)).norm(), 1e-12)
       << t2.touchdown[kRight].transpose();
+}
+
+// Conditional integration: an error within integral_band is integrated in full; a large one
+// only until its half-cycle low pass (tau = T/2 = 0.2 s) reaches the band, after
+// t = -tau ln(1 - band / e) = 0.071 s for e = 0.5 m/s, band 0.15: e_i ~ 0.5 * 0.071 = 0.036 m.
+TEST(FootPlacement, IntegralStopsWhileTheErrorIsLarge) {
+  FootPlacementConfig c = ConstantVelocity();
+  c.integral_band = 0.15;
+  for (const double e : {0.1, 0.5}) {
+    Harness h(c);
+    const Vector3d vel(e, 0.0, 0.0);
+    h.state = Translating(vel);
+    h.gait.walking = true;
+    for (int k = 0; k < 999; ++k) h.Step();
+    h.Swing(kRight, 0.3, true);
+    const FootTargets& t = h.Step();  // 1000 updates: 2 s
+    const double integral = (t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, Vector3d::Zero(), kRight, 0.3, 0.0)).x() / c.k_i;
+    if (e < c.integral_band) {
+      EXPECT_NEAR(integral, std::min(1000 * kPeriod * e, c.max_integral), 1e-9);
+    } else {
+      const double t_cross = -0.2 * std::log(1.0 - c.integral_band / e);
+      EXPECT_NEAR(integral, e * t_cross, 0.004) << "the integral wound up";
+    }
+  }
 }
 
 TEST(FootPlacement, BadParametersThrow) {

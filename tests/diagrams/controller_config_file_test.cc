@@ -36,6 +36,7 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   EXPECT_EQ(a.k_v, b.k_v);
   EXPECT_EQ(a.k_i, b.k_i);
   EXPECT_EQ(a.max_integral, b.max_integral);
+  EXPECT_EQ(a.integral_band, b.integral_band);
   EXPECT_EQ(a.lateral_offset, b.lateral_offset);
   EXPECT_EQ(a.min_width, b.min_width);
   EXPECT_EQ(a.max_width, b.max_width);

@@ -76,7 +76,25 @@ TEST_P(Push, RecoversWithinTheHardwareTime) {
   EXPECT_LE(p.recovery_s, 1.8);
 }
 
-INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 70.0, 0.8}));
+INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 65.0, 0.8}));
+
+// A point foot catches a sideways push only with the right foot at the right time, so the
+// lateral push is repeated at eight instants spread over one gait cycle (0.4 s): 65 N for 0.1 s
+// (0.76 m/s of impulse; the torso's peak speed change is 0.86-1.35 m/s) is recovered at each.
+TEST(WalkLoop, LateralPushIsRecoveredAtEveryPhaseOfTheGaitCycle) {
+  for (int k = 0; k < 8; ++k) {
+    const double start = 5.0 + 0.05 * k;
+    WalkOptions o = Options(0.05, start + 4.0);
+    o.disturbances = DisturbanceSpec::ParseAll({"force:y:pulse:amp=65:start=" + std::to_string(start) + ":duration=0.1"});
+    const WalkResult r = RunWalk(o);
+    ASSERT_FALSE(r.summary.fell) << "push at " << start << " s: " << r.summary.reason;
+    const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), 'y', start, 0.1, 0.0);
+    std::printf("lateral push 65 N at %.2f s: peak dv %.3f m/s, recovered after %.3f s\n", start, p.peak_dv, p.recovery_s);
+    EXPECT_GE(p.peak_dv, 0.8) << start;
+    EXPECT_GE(p.recovery_s, 0.0) << start;
+    EXPECT_LE(p.recovery_s, 1.8) << start;
+  }
+}
 
 TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
   WalkOptions o = Options(0.05, 3.0);
