@@ -15,7 +15,7 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)
   k_i: 0.15                # (-), gain on the integrated velocity error (m)
   max_integral: 0.4        # m
-  integral_band: 0.15      # m/s, integrate only while the error low-passed over T/2 is within this
+  integral_band: 0.05      # m/s, the integrand (error low-passed over T/2) saturates at +-this
   lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
   min_width: 0.05          # m, feet never closer than this to the CoM laterally
   max_width: 0.30          # m
@@ -61,4 +61,4 @@ joint_feedback:            # eqs. 30-31 (systems/controllers/joint_feedback.h)
   kp_stance: [20, 20, 20]  # N m/rad
   kd_stance: [0.8, 0.8, 0.8]   # N m s/rad
   kp_swing: [60, 60, 60]
-  kd_swing: [1.5, 1.5, 1.5]
+  kd_swing: [0.5, 0.5, 0.5]   # low: a foot pinned by an early touch-down made 1.5 chatter

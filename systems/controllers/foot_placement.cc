@@ -82,13 +82,13 @@ void FootPlacement::Update(Context& ctx) const {
   mem.initialized = true;
   if (g.walking) {
     const Eigen::Vector2d err = ctx.input(model_).model->com_velocity().head<2>() - ctx.input(command_).head<2>();
-    // Conditional integration (anti-windup): an axis integrates only while its error, low-passed
-    // over half a gait cycle (which removes the in-step sway of about +-0.25 m/s), is small; a
-    // push's large transient is the proportional terms' job and would wind the integral up.
+    // Anti-windup: the integrand is the error low-passed over half a gait cycle (which removes
+    // the in-step sway of about +-0.25 m/s), saturated at integral_band per axis; a push's large
+    // transient is the proportional terms' job and would otherwise wind the integral up.
     const double tau = 0.5 * (g.stance_duration + g.swing_duration);  // s
     mem.err_filtered += (err - mem.err_filtered) * (period_ / (tau + period_));
-    const Eigen::Vector2d gate = (mem.err_filtered.array().abs() <= config_.integral_band).cast<double>().matrix();
-    mem.integral = (mem.integral + gate.cwiseProduct(err) * period_).cwiseMax(-config_.max_integral).cwiseMin(config_.max_integral);
+    const Eigen::Vector2d rate = mem.err_filtered.cwiseMax(-config_.integral_band).cwiseMin(config_.integral_band);
+    mem.integral = (mem.integral + rate * period_).cwiseMax(-config_.max_integral).cwiseMin(config_.max_integral);
   }
 }
 

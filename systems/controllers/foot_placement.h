@@ -5,9 +5,9 @@
 //   c_td  = c + c_dot t_rem                     (CoM predicted at touch-down, t_rem = swing time left)
 //   p_td  = c_td + c_dot T_st / 2 + k_v (c_dot - v_d) + k_i e_i + R_yaw [0, +-w, 0]'
 //   e_i   = integral of (c_dot - v_d) dt, clamped to |e_i| <= max_integral (removes the steady
-//           speed error that swing-tracking lag and model errors leave); an axis integrates only
-//           while its error low-passed over half a gait cycle is within integral_band
-//           (conditional integration: a push does not wind it up)
+//           speed error that swing-tracking lag and model errors leave); anti-windup: the
+//           integrand is the error low-passed over half a gait cycle and saturated at
+//           +-integral_band, so a push does not wind it up
 // with T_st the stance duration, v_d the commanded velocity (world), w the lateral offset of
 // the feet from the CoM (left +, right -) and R_yaw the torso's heading. For the linear
 // inverted pendulum of height z0 the capture point is xi = c + c_dot / omega0 (omega0 =
@@ -49,7 +49,7 @@ struct FootPlacementConfig {
   double k_v = 0.12;            // s, velocity-error gain
   double k_i = 0.15;            // (unitless), gain on the integrated velocity error e_i (m)
   double max_integral = 0.4;    // m, clamp of the integrated velocity error
-  double integral_band = 0.15;  // m/s, integrate an axis only while its error low-passed over T/2 is within this
+  double integral_band = 0.05;  // m/s, the integrand (error low-passed over T/2) saturates at +-this
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)
   double max_width = 0.30;      // m

@@ -19,7 +19,10 @@ struct JointFeedbackConfig {
   Eigen::Vector3d kp_stance{20.0, 20.0, 20.0};  // N m/rad (abad, hip, knee)
   Eigen::Vector3d kd_stance{0.8, 0.8, 0.8};     // N m s/rad
   Eigen::Vector3d kp_swing{60.0, 60.0, 60.0};
-  Eigen::Vector3d kd_swing{1.5, 1.5, 1.5};
+  // N m s/rad. Low on purpose: a swing foot that meets the ground early is pinned by the stiff
+  // contact, and with 1.5 the sampled D term (2 ms) chattered at +-40 N m between ticks and
+  // bounced the robot into the air after large push-recovery steps.
+  Eigen::Vector3d kd_swing{0.5, 0.5, 0.5};
 };
 
 class JointFeedback final : public System {

@@ -221,7 +221,7 @@ TEST(FootPlacement, TargetIsFrozenAfterFreezeAfter) {
   }
 }
 
-// e_i integrates (c_dot - v_d) over the walking ticks (period 2 ms), clamped to 0.3 m.
+// e_i integrates the low-passed (c_dot - v_d) over the walking ticks (period 2 ms), clamped to max_integral.
 TEST(FootPlacement, IntegralOfTheVelocityError) {
   const FootPlacementConfig c = ConstantVelocity();
   Harness h(c);
@@ -232,9 +232,12 @@ TEST(FootPlacement, IntegralOfTheVelocityError) {
   for (int k = 0; k < 49; ++k) h.Step();  // Update at t = 0 ... 96 ms with walking: 49 updates
   h.Swing(kRight, 0.3, true);
   const FootTargets& t = h.Step();  // + the update at 98 ms: 50 updates
-  const Vector2d integral = 50 * kPeriod * (vel - vd).head<2>();
+  // The integrand is the error low-passed with tau = 0.2 s (band out of the way here):
+  // e_i = e (t - tau (1 - exp(-t / tau))) at t = 0.1 s.
+  const double t_int = 50 * kPeriod, tau = 0.2;
+  const Vector2d integral = (vel - vd).head<2>() * (t_int - tau * (1.0 - std::exp(-t_int / tau)));
   EXPECT_LT((t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, vd, kRight, 0.3, 0.0, integral)).norm(),
-            1e-12)
+            2e-4 * c.k_i)
       << t.touchdown[kRight].transpose();
   // Clamped: after long enough the integral saturates at +-max_integral per axis.
   for (int k = 0; k < 4000; ++k) h.Step();
@@ -245,27 +248,31 @@ TEST(FootPlacement, IntegralOfTheVelocityError) {
       << t2.touchdown[kRight].transpose();
 }
 
-// Conditional integration: an error within integral_band is integrated in full; a large one
-// only until its half-cycle low pass (tau = T/2 = 0.2 s) reaches the band, after
-// t = -tau ln(1 - band / e) = 0.071 s for e = 0.5 m/s, band 0.15: e_i ~ 0.5 * 0.071 = 0.036 m.
-TEST(FootPlacement, IntegralStopsWhileTheErrorIsLarge) {
+// Anti-windup: the integrand is the error low-passed with tau = T/2 = 0.2 s and saturated at
+// integral_band. For a constant error e from t = 0, e_f = e (1 - exp(-t / tau)), so
+//   e_i(t) = e (t - tau (1 - exp(-t / tau)))                        while e_f < band,
+//   e_i(t) = e_i(t_c) + band (t - t_c),  t_c = -tau ln(1 - band / e)  after it saturates.
+TEST(FootPlacement, IntegralOfTheLowPassedSaturatedError) {
   FootPlacementConfig c = ConstantVelocity();
-  c.integral_band = 0.15;
-  for (const double e : {0.1, 0.5}) {
+  c.integral_band = 0.05;
+  c.max_integral = 10.0;  // out of the way
+  const double tau = 0.2, t = 2.0;
+  for (const double e : {0.03, 0.5}) {
     Harness h(c);
     const Vector3d vel(e, 0.0, 0.0);
     h.state = Translating(vel);
     h.gait.walking = true;
     for (int k = 0; k < 999; ++k) h.Step();
     h.Swing(kRight, 0.3, true);
-    const FootTargets& t = h.Step();  // 1000 updates: 2 s
-    const double integral = (t.touchdown[kRight] - Expected(c, h.model.com_position(), vel, Vector3d::Zero(), kRight, 0.3, 0.0)).x() / c.k_i;
-    if (e < c.integral_band) {
-      EXPECT_NEAR(integral, std::min(1000 * kPeriod * e, c.max_integral), 1e-9);
-    } else {
-      const double t_cross = -0.2 * std::log(1.0 - c.integral_band / e);
-      EXPECT_NEAR(integral, e * t_cross, 0.004) << "the integral wound up";
+    const FootTargets& out = h.Step();  // 1000 updates: 2 s
+    const double integral = (out.touchdown[kRight] - Expected(c, h.model.com_position(), vel, Vector3d::Zero(), kRight, 0.3, 0.0)).x() / c.k_i;
+    auto ramp = [&](double s) { return e * (s - tau * (1.0 - std::exp(-s / tau))); };
+    double expected = ramp(t);
+    if (e > c.integral_band) {
+      const double t_c = -tau * std::log(1.0 - c.integral_band / e);
+      expected = ramp(t_c) + c.integral_band * (t - t_c);
     }
+    EXPECT_NEAR(integral, expected, 2e-3) << "e = " << e;
   }
 }
 

@@ -78,23 +78,31 @@ TEST_P(Push, RecoversWithinTheHardwareTime) {
 
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, Push, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 65.0, 0.8}));
 
-// A point foot catches a sideways push only with the right foot at the right time, so the
-// lateral push is repeated at eight instants spread over one gait cycle (0.4 s): 65 N for 0.1 s
-// (0.76 m/s of impulse; the torso's peak speed change is 0.86-1.35 m/s) is recovered at each.
-TEST(WalkLoop, LateralPushIsRecoveredAtEveryPhaseOfTheGaitCycle) {
+// A point foot catches a push only with the right foot at the right time, so pushes of 0.1 s
+// are repeated at eight instants spread over one gait cycle (0.4 s): sideways 65 N (0.76 m/s
+// of impulse; peak torso speed change 0.83-1.42 m/s) and forward 60 N (0.70 m/s; peak
+// 0.77-1.05 m/s) are recovered at each (forward 65 N falls at two of the eight).
+class PushAtEveryPhase : public ::testing::TestWithParam<PushCase> {};
+
+TEST_P(PushAtEveryPhase, IsRecoveredWithinTheHardwareTime) {
+  const auto [axis, amp, min_peak] = GetParam();
+  const double command = axis == 'x' ? 0.05 : 0.0;
   for (int k = 0; k < 8; ++k) {
     const double start = 5.0 + 0.05 * k;
     WalkOptions o = Options(0.05, start + 4.0);
-    o.disturbances = DisturbanceSpec::ParseAll({"force:y:pulse:amp=65:start=" + std::to_string(start) + ":duration=0.1"});
+    o.disturbances = DisturbanceSpec::ParseAll({std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) +
+                                                ":start=" + std::to_string(start) + ":duration=0.1"});
     const WalkResult r = RunWalk(o);
     ASSERT_FALSE(r.summary.fell) << "push at " << start << " s: " << r.summary.reason;
-    const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), 'y', start, 0.1, 0.0);
-    std::printf("lateral push 65 N at %.2f s: peak dv %.3f m/s, recovered after %.3f s\n", start, p.peak_dv, p.recovery_s);
-    EXPECT_GE(p.peak_dv, 0.8) << start;
+    const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, start, 0.1, command);
+    std::printf("push %c %.0f N at %.2f s: peak dv %.3f m/s, recovered after %.3f s\n", axis, amp, start, p.peak_dv, p.recovery_s);
+    EXPECT_GE(p.peak_dv, min_peak) << start;
     EXPECT_GE(p.recovery_s, 0.0) << start;
     EXPECT_LE(p.recovery_s, 1.8) << start;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, PushAtEveryPhase, ::testing::Values(PushCase{'x', 60.0, 0.75}, PushCase{'y', 65.0, 0.8}));
 
 TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
   WalkOptions o = Options(0.05, 3.0);
