@@ -68,6 +68,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.ExportInput(rm.state(), "state");
   b.ExportInput(fb.state(), "state");
   b.ExportInput(trunk.external_wrench(), "external_wrench");
+  b.ExportInput(place.external_wrench(), "external_wrench");
   b.ExportInput(place.command(), "command");
   b.ExportInput(trunk.command(), "command");
   b.ExportOutput(fb.tau(), "tau");

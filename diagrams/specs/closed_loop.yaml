@@ -44,7 +44,7 @@ systems:
       exports:
         inputs:
           state: [robot_model.state, joint_feedback.state]
-          external_wrench: trunk_planner.external_wrench     # W_ext of eq. 21
+          external_wrench: [trunk_planner.external_wrench, foot_placement.external_wrench]  # W_ext of eq. 21
           command: [foot_placement.command, trunk_planner.command]
         outputs:
           tau: joint_feedback.tau

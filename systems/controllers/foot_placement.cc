@@ -12,13 +12,15 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
                      std::to_string(c.max_width));
   }
   if (!(c.max_step > 0.0)) throw InputError("foot placement: max_step must be > 0 m");
+  if (!(c.k_ext >= 0.0 && c.k_ext <= 2.0)) throw InputError("foot placement: k_ext must be in [0, 2], got " + std::to_string(c.k_ext));
   if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
   gait_ = DeclareInput<GaitState>("gait");
   command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
+  w_ext_ = DeclareInput<Eigen::Matrix<double, 6, 1>>("external_wrench", "N, N m", Eigen::Matrix<double, 6, 1>::Zero());
   targets_ = DeclareOutput<FootTargets>("targets", "m", &FootPlacement::CalcTargets,
-                                        {model_.index, gait_.index, command_.index});
+                                        {model_.index, gait_.index, command_.index, w_ext_.index});
   memory_ = DeclareState<Memory>("memory", Memory{});
 }
 
@@ -30,6 +32,10 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
   const Eigen::Vector3d c = m.com_position(), cd = m.com_velocity();
   const Eigen::Matrix3d& R = m.torso_rotation();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
+  // The pendulum's equilibrium under the external force: f_ext z0 / (m g), z0 the CoM height.
+  const Eigen::Vector2d f_ext = ctx.input(w_ext_).head<2>();
+  const Eigen::Vector2d shift = f_ext.allFinite() ? Eigen::Vector2d(config_.k_ext * f_ext * c.z() / (m.total_mass() * m.gravity()))
+                                                  : Eigen::Vector2d::Zero();
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
   *out = mem.targets;
   for (int i = 0; i < kNumLegs; ++i) {
@@ -62,7 +68,7 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
             config_.k_i * mem.integral.dot(left);
     }
     lat = side * std::clamp(side * lat, config_.min_width, config_.max_width);
-    const Eigen::Vector2d p = c_td + lat_td * left + fwd * heading + lat * left;
+    const Eigen::Vector2d p = c_td + lat_td * left + fwd * heading + lat * left + shift;
     out->touchdown[i] << p.x(), p.y(), config_.foot_radius + config_.touchdown_z;
   }
 }

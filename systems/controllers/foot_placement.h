@@ -28,13 +28,18 @@
 // for the LIP, 0.25-0.3 s here). Predicting the touch-down state from lift-off keeps the
 // target still during the swing even while the CoM accelerates, so the foot does not chase a
 // moving target after a push. Without lip_prediction the lateral axis uses the forward rule.
+// Disturbance compensation (beyond the paper, which compensates in the trunk planner only): with
+// W_ext = [f_ext; tau_ext] the estimated external wrench at the CoM, the pendulum's equilibrium
+// moves by f_ext / (m omega0^2) = f_ext z0 / (m g) in the direction of the force, and every
+// target is shifted by that (horizontal components of f_ext; k_ext = 1 applies it in full).
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
 // foot_radius + touchdown_z.
 //
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
-//        third entry unused), output targets FootTargets (liftoff and touchdown per leg, world).
+//        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
+//        output targets FootTargets (liftoff and touchdown per leg, world).
 // State: the lift-off position of each leg and the last targets.
 #include <string>
 
@@ -58,6 +63,7 @@ struct FootPlacementConfig {
   double foot_radius = 0.022;   // m, foot sphere radius (the sphere centre is the foot point)
   double touchdown_z = -0.002;  // m, target height of the sphere's bottom (slightly into the ground)
   bool lip_prediction = true;   // lateral: LIP prediction and P2-orbit feedback (see above), else as forward
+  double k_ext = 1.0;           // (-), share of the external-force shift f_ext z0 / (m g) applied
   double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
 };
 
@@ -68,6 +74,7 @@ class FootPlacement final : public System {
   InputPort<ModelView> model() const { return model_; }
   InputPort<GaitState> gait() const { return gait_; }
   InputPort<Eigen::Vector3d> command() const { return command_; }
+  InputPort<Eigen::Matrix<double, 6, 1>> external_wrench() const { return w_ext_; }
   OutputPort<FootTargets> targets() const { return targets_; }
   void Update(Context& ctx) const override;
 
@@ -91,6 +98,7 @@ class FootPlacement final : public System {
   InputPort<ModelView> model_;
   InputPort<GaitState> gait_;
   InputPort<Eigen::Vector3d> command_;
+  InputPort<Eigen::Matrix<double, 6, 1>> w_ext_;
   OutputPort<FootTargets> targets_;
   StateIndex<Memory> memory_;
 };

@@ -40,6 +40,7 @@ struct Harness {
   RobotState state;
   GaitState gait;  // both standing
   Vector3d command = Vector3d::Zero();
+  Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // W_ext
   std::unique_ptr<Diagram> diagram;
   std::unique_ptr<Simulator> sim;
   FootPlacement* fp = nullptr;
@@ -51,12 +52,14 @@ struct Harness {
     auto& xs = b.Add<ValueSource<RobotState>>("state", &state);
     auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
     auto& cs = b.Add<ValueSource<Vector3d>>("command", &command);
+    auto& ws = b.Add<ValueSource<Eigen::Matrix<double, 6, 1>>>("wrench", &wrench);
     auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
     fp = &b.Add<FootPlacement>("placement", c, kPeriod);
     b.Connect(xs.y(), rm.state());
     b.Connect(rm.model(), fp->model());
     b.Connect(gs.y(), fp->gait());
     b.Connect(cs.y(), fp->command());
+    b.Connect(ws.y(), fp->external_wrench());
     diagram = b.Build();
     sim = std::make_unique<Simulator>(*diagram);
     sim->Initialize();
@@ -273,6 +276,35 @@ TEST(FootPlacement, IntegralOfTheLowPassedSaturatedError) {
       expected = ramp(t_c) + c.integral_band * (t - t_c);
     }
     EXPECT_NEAR(integral, expected, 2e-3) << "e = " << e;
+  }
+}
+
+// An external force f moves the pendulum's equilibrium by f z0 / (m g): every target shifts by
+// that, for either rule, and a non-finite estimate is ignored.
+TEST(FootPlacement, ExternalForceShiftsTheTargetsToTheEquilibrium) {
+  for (const bool lip : {false, true}) {
+    FootPlacementConfig c;
+    c.lip_prediction = lip;
+    for (int leg : {kLeft, kRight}) {
+      Vector3d base[2];
+      for (int with = 0; with < 2; ++with) {
+        Harness h(c);
+        h.state = Translating(Vector3d(0.1, 0.05, 0.0));
+        if (with) h.wrench << 5.0, -10.0, 30.0, 1.0, 2.0, 3.0;
+        h.Step();
+        h.Swing(leg, 0.3);
+        base[with] = h.Step().touchdown[leg];
+        if (with) {
+          const Vector3d com = h.model.com_position();
+          const Vector2d shift = Vector2d(5.0, -10.0) * com.z() / (h.model.total_mass() * 9.81);
+          EXPECT_LT(((base[1] - base[0]).head<2>() - shift).norm(), 1e-12) << "lip " << lip << " leg " << leg;
+          EXPECT_EQ(base[1].z(), base[0].z());
+          h.wrench(0) = std::nan("");
+          h.Swing(leg, 0.35);
+          EXPECT_TRUE(h.Step().touchdown[leg].allFinite());
+        }
+      }
+    }
   }
 }
 
