@@ -2,6 +2,9 @@
 
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "apps/cli.h"
 #include "apps/output_folder.h"
@@ -32,7 +35,8 @@ void WritePlots(const std::string& log, const std::string& out) {
 
 int WalkScenario(const std::vector<std::string>& args) {
   CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
-               "whole-body controller (true state, no disturbance compensation yet).", "run walk");
+               "whole-body controller, with the IMU, encoders, base state estimator and disturbance observers "
+               "(compensation off unless --compensation on).", "run walk");
   WalkOptions o;
   std::string out = "out/walk", urdf, config;
   std::vector<std::string> disturbances, loads;
@@ -100,10 +104,23 @@ int WalkScenario(const std::vector<std::string>& args) {
 }
 
 int WalkDemo(const std::vector<std::string>& args) {
-  std::vector<std::string> a = {"--speed", "0.1", "--duration", "12", "--out", "out/demo", "--plot",
-                                "--disturbance", "force:x:pulse:amp=60:start=6:duration=0.1",
-                                "--disturbance", "force:y:sine:amp=5:period=2:start=2"};
-  a.insert(a.end(), args.begin(), args.end());  // later flags override (e.g. --out)
+  // The demo's settings; a flag the caller gives replaces the demo's (all --disturbance flags
+  // together), e.g. `braver demo --out DIR --duration 4`.
+  const std::vector<std::pair<std::string, std::string>> defaults = {
+      {"--speed", "0.1"}, {"--duration", "12"}, {"--out", "out/demo"}, {"--plot", ""},
+      {"--disturbance", "force:x:pulse:amp=60:start=6:duration=0.1"}, {"--disturbance", "force:y:sine:amp=5:period=2:start=2"}};
+  auto given = [&](const std::string& flag) {
+    for (const auto& x : args)
+      if (x == flag || x.rfind(flag + "=", 0) == 0) return true;
+    return false;
+  };
+  std::vector<std::string> a;
+  for (const auto& [flag, value] : defaults) {
+    if (given(flag)) continue;
+    a.push_back(flag);
+    if (!value.empty()) a.push_back(value);
+  }
+  a.insert(a.end(), args.begin(), args.end());
   std::cout << "braver demo: BRAVER walking at 0.1 m/s for 12 s under a 5 N lateral sine force, pushed forward "
                "with 60 N for 0.1 s at t = 6 s\n";
   return WalkScenario(a);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 namespace braver {
 namespace {
@@ -53,6 +54,16 @@ TEST(App, GraphWritesSvgPngAndDot) {
     EXPECT_GT(std::filesystem::file_size(path), 100u);
   }
   testing::internal::GetCapturedStdout();
+}
+
+// The demo's own settings give way to the caller's flags (one --out, one --duration each).
+TEST(App, DemoTakesTheCallersOutAndDuration) {
+  const std::string dir = testing::TempDir() + "/app_demo";
+  EXPECT_EQ(RunBraver({"demo", "--out", dir, "--duration", "1"}), 0);
+  std::ifstream summary(dir + "/summary.json");
+  ASSERT_TRUE(summary.good());
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, testing::HasSubstr("\"duration_s\": 1"));
 }
 
 TEST(App, FilterDemoWritesItsLog) {
