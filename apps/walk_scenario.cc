@@ -12,6 +12,7 @@
 #include "diagrams/controller_config_file.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
+#include "systems/framework/graphviz.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -42,6 +43,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::vector<std::string> disturbances, loads;
   unsigned long seed = 1;
   bool plot = false;
+  std::string graph;
   app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
   app.add_option("--lateral-speed", o.lateral_speed, "commanded lateral speed, m/s")->capture_default_str()->check(CLI::Range(-0.5, 0.5));
   app.add_option("--duration", o.duration_s, "simulated time, s")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
@@ -52,6 +54,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--urdf", urdf, "robot model (default: plants/models/braver.urdf)");
   app.add_option("--seed", seed, "seed of every random source (sensor noise)")->capture_default_str();
   app.add_flag("--plot", plot, "also write PNG plots");
+  app.add_option("--graph", graph, "draw the diagram these flags wire (.svg, .png or .dot) and exit without running it");
   std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
   app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | gm")
       ->capture_default_str()->check(CLI::IsMember({"proposed", "gm"}));
@@ -83,6 +86,13 @@ int WalkScenario(const std::vector<std::string>& args) {
     a = b + 1;
   }
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
+  if (!graph.empty()) {
+    CheckWritableFile(graph);
+    const WalkLoop loop = BuildWalkLoop(o);
+    WriteGraph(*loop.diagram, graph);
+    std::cout << "wrote " << graph << " (" << loop.diagram->schedule().leaves.size() << " blocks)\n";
+    return 0;
+  }
   PrepareOutputFolder(out);
   WalkResult r = RunWalk(o);
   const std::string log = out + "/log.csv";

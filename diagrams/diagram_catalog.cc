@@ -3,6 +3,7 @@
 #include "diagrams/filter_demo.h"
 #include "diagrams/plant_diagram.h"
 #include "diagrams/walk_loop.h"
+#include "systems/estimators/proposed_estimator.h"
 
 namespace braver {
 
@@ -17,6 +18,16 @@ const std::vector<CatalogEntry>& DiagramCatalog() {
       {"closed-loop", "the paper's Fig. 2: plant, gait scheduler, foot placement, swing, trunk planner, whole-body "
                       "planner, KinWBC, torque QP, joint feedback, disturbance, log",
        [] { return BuildWalkLoop(WalkOptions{}).diagram; }},
+      {"observers", "the closed loop with the paper's observers side by side (proposed, GM at 100, 10, 5, 1, 0.1 Hz), "
+                    "the proposed one compensating (any other wiring: braver run walk ... --graph FILE)",
+       [] {
+         WalkOptions o;
+         o.observers = {"proposed", "gm:100", "gm:10", "gm:5", "gm:1", "gm:0.1"};
+         o.compensation = true;
+         return BuildWalkLoop(o).diagram;
+       }},
+      {"estimator", "the proposed disturbance estimator alone (Fig. 1: eqs. 2-18)", [] { return BuildDisturbanceEstimator(); }},
+      {"gm-observer", "the generalized-momentum baseline alone (10 Hz)", [] { return BuildBaselineEstimator(); }},
       {"controller", "the walking controller alone (the nested diagram of closed-loop)",
        [] {
          const RobotModel model(UrdfModel::BraverUrdfPath());

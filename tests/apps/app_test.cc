@@ -56,6 +56,27 @@ TEST(App, GraphWritesSvgPngAndDot) {
   testing::internal::GetCapturedStdout();
 }
 
+// Each wiring of the estimators draws: the named variants and any `run walk` flags with --graph
+// (which draws and exits without running). The DOT names the blocks of the chosen wiring.
+TEST(App, EveryEstimatorWiringDraws) {
+  const std::string dir = testing::TempDir() + "/app_variants";
+  std::filesystem::create_directories(dir);
+  testing::internal::CaptureStdout();
+  for (const char* name : {"observers", "estimator", "gm-observer"}) {
+    EXPECT_EQ(RunBraver({"graph", name, "-o", dir + "/" + name + ".dot"}), 0) << name;
+  }
+  const std::string dot = dir + "/gm5.dot";
+  EXPECT_EQ(RunBraver({"run", "walk", "--estimator", "gm", "--gm-cutoff", "5", "--compensation", "on", "--out", dir + "/run",
+                       "--graph", dot}),
+            0);
+  testing::internal::GetCapturedStdout();
+  std::ifstream in(dot);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, testing::HasSubstr("gm5"));
+  EXPECT_THAT(text, testing::HasSubstr("MomentumObserver"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run/log.csv"));  // drawn, not run
+}
+
 // The demo's own settings give way to the caller's flags (one --out, one --duration each).
 TEST(App, DemoTakesTheCallersOutAndDuration) {
   const std::string dir = testing::TempDir() + "/app_demo";
