@@ -5,6 +5,7 @@
 
 #include "apps/cli.h"
 #include "apps/drop_scenario.h"
+#include "apps/observers_scenario.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/walk_scenario.h"
@@ -31,6 +32,8 @@ const std::vector<Scenario>& Scenarios() {
        WalkScenario},
       {"drop", "BRAVER on a vertical gantry dropped 2 cm onto the ground, joint PD stance hold: DIR/log.csv, DIR/summary.json",
        DropScenario},
+      {"observers", "the paper's observer comparison (Table I): repeated noisy walks, MSE and Var per observer: DIR/table.csv, DIR/table.md",
+       ObserversScenario},
   };
   return s;
 }

@@ -77,6 +77,22 @@ TEST(App, EveryEstimatorWiringDraws) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/run/log.csv"));  // drawn, not run
 }
 
+TEST(App, ObserverComparisonWritesItsTable) {
+  const std::string dir = testing::TempDir() + "/app_observers";
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(RunBraver({"run", "observers", "--runs", "1", "--duration", "3", "--observers", "proposed,gm:10", "--out", dir}), 0);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_THAT(out, testing::HasSubstr("| proposed |"));
+  EXPECT_THAT(out, testing::HasSubstr("| gm10 |"));
+  std::ifstream csv(dir + "/table.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "observer,mse_mean,mse_var,mse_run1");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "observers", "--observers", "proposed,gm:x", "--out", dir}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("unknown observer 'gm:x'"));
+}
+
 // The demo's own settings give way to the caller's flags (one --out, one --duration each).
 TEST(App, DemoTakesTheCallersOutAndDuration) {
   const std::string dir = testing::TempDir() + "/app_demo";

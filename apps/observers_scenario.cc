@@ -1,0 +1,84 @@
+#include "apps/observers_scenario.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apps/cli.h"
+#include "apps/output_folder.h"
+#include "diagrams/observer_comparison.h"
+#include "diagrams/walk_loop.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  for (size_t a = 0; a <= s.size();) {
+    const size_t b = std::min(s.find(',', a), s.size());
+    if (b > a) out.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+
+std::string Markdown(const ObserverComparison& c, const ObserverComparisonOptions& o) {
+  std::ostringstream s;
+  std::string channel = c.estimate_pattern;
+  channel.replace(channel.find("%s"), 2, "<observer>");
+  s << "Observer comparison (paper Sec. IV-C, Table I): " << o.disturbance << ", " << o.runs << " runs of " << o.duration_s
+    << " s at " << o.speed << " m/s, gyro noise " << o.gyro_noise << " rad/s (eq. 32), MSE of " << channel
+    << " against " << c.truth_column << " after " << o.t0_s << " s, in (" << c.unit << ")^2\n\n";
+  s << "| observer | MSE (mean over runs) | Var (of the MSE over runs) |\n|---|---|---|\n";
+  char line[160];
+  for (const auto& sc : c.scores) {
+    std::snprintf(line, sizeof line, "| %s | %.4f | %.6f |\n", sc.name.c_str(), sc.mse_mean, sc.mse_var);
+    s << line;
+  }
+  if (c.falls) s << "\nThe robot fell in " << c.falls << " of the runs.\n";
+  return s.str();
+}
+
+}  // namespace
+
+int ObserversScenario(const std::vector<std::string>& args) {
+  CLI::App app("The paper's observer comparison (Sec. IV-C, Fig. 7, Table I): the walk repeated with seeded gyro "
+               "noise (eq. 32), every observer side by side; MSE and its variance over the runs (eq. 33).",
+               "run observers");
+  ObserverComparisonOptions o;
+  std::string out = "out/observers", observers = "proposed,gm:200,gm:100,gm:50,gm:15,gm:5";
+  app.add_option("--out", out, "output folder")->capture_default_str();
+  app.add_option("--runs", o.runs, "number of runs (seeds first-seed, first-seed + 1, ...)")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--disturbance", o.disturbance, "the disturbance (one spec; its kind and axis choose the channel compared)")->capture_default_str();
+  app.add_option("--observers", observers, "observers side by side")->capture_default_str();
+  app.add_option("--gyro-noise", o.gyro_noise, "gyro noise standard deviation, rad/s (eq. 32: 1)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--duration", o.duration_s, "simulated time of each run, s")->capture_default_str()->check(CLI::Range(0.5, 600.0));
+  app.add_option("--from", o.t0_s, "the MSE is taken after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
+  app.add_option("--first-seed", o.first_seed, "seed of the first run")->capture_default_str();
+  if (int rc = Parse(app, args); rc >= 0) return rc;
+  o.observers = SplitList(observers);
+  for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
+  if (!(o.t0_s < o.duration_s)) throw InputError("--from must be before the end of the run (--duration)");
+  PrepareOutputFolder(out);
+  const ObserverComparison c = CompareObservers(o);
+  std::ofstream csv(out + "/table.csv");
+  csv << "observer,mse_mean,mse_var";
+  for (int r = 0; r < o.runs; ++r) csv << ",mse_run" << r + 1;
+  csv << "\n";
+  csv.precision(10);
+  for (const auto& sc : c.scores) {
+    csv << sc.name << "," << sc.mse_mean << "," << sc.mse_var;
+    for (double m : sc.mse) csv << "," << m;
+    csv << "\n";
+  }
+  const std::string md = Markdown(c, o);
+  std::ofstream(out + "/table.md") << md;
+  std::cout << md << "\nwrote " << out << "/table.csv and " << out << "/table.md\n";
+  return c.falls ? 3 : 0;
+}
+
+}  // namespace braver

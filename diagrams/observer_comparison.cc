@@ -1,0 +1,50 @@
+#include "diagrams/observer_comparison.h"
+
+#include "diagrams/estimate_error.h"
+#include "diagrams/walk_run.h"
+#include "plants/disturbance_spec.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+std::string Column(const std::string& pattern, const std::string& name) {
+  const size_t at = pattern.find("%s");
+  return pattern.substr(0, at) + name + pattern.substr(at + 2);
+}
+
+}  // namespace
+
+ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
+  if (o.runs < 1) throw InputError("observer comparison: runs must be >= 1, got " + std::to_string(o.runs));
+  const std::vector<DisturbanceSpec> spec = DisturbanceSpec::ParseAll({o.disturbance});
+  const char axis = "xyz"[spec.front().axis()];
+  const bool force = spec.front().kind() == DisturbanceSpec::Kind::kForce;
+  ObserverComparison c;
+  c.estimate_pattern = std::string(force ? "f_ext_" : "tau_ext_") + "%s_" + axis;
+  c.truth_column = Column(c.estimate_pattern, "true");
+  c.unit = force ? "N" : "N m";
+  for (const auto& obs : o.observers) c.scores.push_back({ObserverName(obs), {}, 0.0, 0.0});
+  for (int r = 0; r < o.runs; ++r) {
+    WalkOptions w;
+    w.duration_s = o.duration_s;
+    w.speed = o.speed;
+    w.disturbances = spec;
+    w.observers = o.observers;
+    w.imu.gyro_noise_stddev.setConstant(o.gyro_noise);
+    w.imu.seed = o.first_seed + static_cast<unsigned long>(r);
+    const WalkResult result = RunWalk(w);
+    if (result.summary.fell) ++c.falls;
+    for (auto& s : c.scores) {
+      const double e = LogRmse(*result.loop.log, result.log_context(), Column(c.estimate_pattern, s.name), c.truth_column, o.t0_s);
+      s.mse.push_back(e * e);
+    }
+  }
+  for (auto& s : c.scores) {
+    for (double m : s.mse) s.mse_mean += m / o.runs;
+    for (double m : s.mse) s.mse_var += (m - s.mse_mean) * (m - s.mse_mean) / o.runs;
+  }
+  return c;
+}
+
+}  // namespace braver
