@@ -5,6 +5,7 @@
 
 #include "apps/cli.h"
 #include "apps/drop_scenario.h"
+#include "apps/load_experiments.h"
 #include "apps/observers_scenario.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
@@ -34,6 +35,10 @@ const std::vector<Scenario>& Scenarios() {
        DropScenario},
       {"observers", "the paper's observer comparison (Table I): repeated noisy walks, MSE and Var per observer: DIR/table.csv, DIR/table.md",
        ObserversScenario},
+      {"drag", "the paper's Sec. V-A: dragging a 7 kg cart, compensation off / GM / proposed: DIR/table.md, DIR/<variant>/log.csv",
+       DragScenario},
+      {"box", "the paper's Sec. V-B: a 2 kg box on the torso for 10 s, compensation off / GM / proposed: DIR/table.md, DIR/<variant>/log.csv",
+       BoxScenario},
   };
   return s;
 }

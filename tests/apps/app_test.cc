@@ -93,6 +93,20 @@ TEST(App, ObserverComparisonWritesItsTable) {
   EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("unknown observer 'gm:x'"));
 }
 
+TEST(App, LoadExperimentsWriteTheirTablesAndLogs) {
+  for (const char* name : {"drag", "box"}) {
+    const std::string dir = testing::TempDir() + "/app_" + name;
+    testing::internal::CaptureStdout();
+    EXPECT_EQ(RunBraver({"run", name, "--duration", "3", "--from", "1", "--out", dir}), 0) << name;
+    EXPECT_THAT(testing::internal::GetCapturedStdout(), testing::HasSubstr("| proposed | no |"));
+    for (const char* v : {"off", "gm10", "proposed"}) EXPECT_TRUE(std::filesystem::exists(dir + "/" + v + "/log.csv")) << name << " " << v;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/table.md"));
+  }
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "drag", "--load", "crate", "--out", testing::TempDir() + "/app_bad"}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("crate"));
+}
+
 // The demo's own settings give way to the caller's flags (one --out, one --duration each).
 TEST(App, DemoTakesTheCallersOutAndDuration) {
   const std::string dir = testing::TempDir() + "/app_demo";

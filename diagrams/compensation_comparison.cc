@@ -1,0 +1,63 @@
+#include "diagrams/compensation_comparison.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "diagrams/estimate_error.h"
+
+namespace braver {
+namespace {
+
+const char* const kAxes[6] = {"f_ext_%s_x", "f_ext_%s_y", "f_ext_%s_z", "tau_ext_%s_x", "tau_ext_%s_y", "tau_ext_%s_z"};
+
+std::string Column(const char* pattern, const std::string& name) {
+  std::string s = pattern;
+  s.replace(s.find("%s"), 2, name);
+  return s;
+}
+
+double Mean(const LogSink& log, const Context& ctx, const std::string& column, double t0) {
+  const auto t = log.Series(ctx, "t"), v = log.Series(ctx, column);
+  double sum = 0.0;
+  long n = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 - 1e-9) sum += v[k], ++n;
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
+}  // namespace
+
+std::vector<CompensationVariant> CompareCompensation(const CompensationComparisonOptions& o,
+                                                     const std::function<void(const std::string&, const WalkResult&)>& on_log) {
+  std::ostringstream gm;
+  gm << "gm:" << o.gm_cutoff_hz;
+  std::vector<CompensationVariant> out;
+  for (int v = 0; v < 3; ++v) {
+    WalkOptions w = o.walk;
+    w.observers = {"proposed", gm.str()};
+    w.gm_cutoff_hz = o.gm_cutoff_hz;
+    w.compensation = v > 0;
+    w.estimator = v == 1 ? "gm" : "proposed";
+    CompensationVariant r;
+    r.name = v == 0 ? "off" : v == 1 ? ObserverName(gm.str()) : "proposed";
+    const std::string estimate = v == 1 ? r.name : "proposed";
+    const WalkResult result = RunWalk(w);
+    const LogSink& log = *result.loop.log;
+    const Context& ctx = result.log_context();
+    r.fell = result.summary.fell;
+    r.summary = result.summary;
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    r.pitch_rms_deg = kDeg * LogRms(log, ctx, "pitch", 0.0, o.t0_s);
+    r.roll_rms_deg = kDeg * LogRms(log, ctx, "roll", 0.0, o.t0_s);
+    for (int a = 0; a < 6; ++a) {
+      r.wrench_true_mean[a] = Mean(log, ctx, Column(kAxes[a], "true"), o.t0_s);
+      r.estimate_rmse[a] = LogRmse(log, ctx, Column(kAxes[a], estimate), Column(kAxes[a], "true"), o.t0_s);
+    }
+    if (on_log) on_log(r.name, result);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace braver
