@@ -19,4 +19,14 @@ int Parse(CLI::App& app, const std::vector<std::string>& args) {
   return -1;
 }
 
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  for (size_t a = 0; a <= text.size();) {
+    const size_t b = std::min(text.find(',', a), text.size());
+    if (b > a) out.push_back(text.substr(a, b - a));
+    a = b + 1;
+  }
+  return out;
+}
+
 }  // namespace braver

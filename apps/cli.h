@@ -1,10 +1,12 @@
 #pragma once
 // Parse: runs a CLI11 parser over a subcommand's arguments. Returns -1 when parsing succeeded
 // (go on), 0 after printing --help, 2 after printing a parse error with the usage.
+// SplitList: "a,b,,c" -> {"a", "b", "c"} (empty items dropped).
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
 namespace braver {
 int Parse(CLI::App& app, const std::vector<std::string>& args);
+std::vector<std::string> SplitList(const std::string& text);
 }

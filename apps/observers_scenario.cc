@@ -15,16 +15,6 @@
 namespace braver {
 namespace {
 
-std::vector<std::string> SplitList(const std::string& s) {
-  std::vector<std::string> out;
-  for (size_t a = 0; a <= s.size();) {
-    const size_t b = std::min(s.find(',', a), s.size());
-    if (b > a) out.push_back(s.substr(a, b - a));
-    a = b + 1;
-  }
-  return out;
-}
-
 std::string Markdown(const ObserverComparison& c, const ObserverComparisonOptions& o) {
   std::ostringstream s;
   std::string channel = c.estimate_pattern;

@@ -79,12 +79,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   o.observers_on_controller_state = observer_state == "controller";
   o.imu.gyro_noise_stddev.setConstant(o.imu.gyro_noise_stddev[0]);
   o.imu.seed = seed;
-  o.observers.clear();
-  for (size_t a = 0; a <= observers.size();) {
-    const size_t b = std::min(observers.find(',', a), observers.size());
-    if (b > a) o.observers.push_back(observers.substr(a, b - a));
-    a = b + 1;
-  }
+  o.observers = SplitList(observers);
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
   if (!graph.empty()) {
     CheckWritableFile(graph);
