@@ -12,6 +12,8 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
                      std::to_string(c.max_width));
   }
   if (!(c.max_step > 0.0)) throw InputError("foot placement: max_step must be > 0 m");
+  if (!(c.integral_band >= 0.0)) throw InputError("foot placement: integral_band must be >= 0 m/s, got " + std::to_string(c.integral_band));
+  if (!(c.max_integral >= 0.0)) throw InputError("foot placement: max_integral must be >= 0 m, got " + std::to_string(c.max_integral));
   if (!(c.k_ext >= 0.0 && c.k_ext <= 2.0)) throw InputError("foot placement: k_ext must be in [0, 2], got " + std::to_string(c.k_ext));
   if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);

@@ -40,7 +40,7 @@
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
 //        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
 //        output targets FootTargets (liftoff and touchdown per leg, world).
-// State: the lift-off position of each leg and the last targets.
+// State: the lift-off position of each leg, the last targets, e_i and the low-passed error.
 #include <string>
 
 #include "systems/controllers/controller_types.h"

@@ -322,6 +322,12 @@ TEST(FootPlacement, BadParametersThrow) {
   c = {};
   c.k_y = -0.1;
   EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.integral_band = -0.01;
+  EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.k_ext = 3.0;
+  EXPECT_THROW(make(c), InputError);
   EXPECT_NO_THROW(make(FootPlacementConfig{}));
 }
 
