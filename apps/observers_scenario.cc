@@ -17,8 +17,7 @@ namespace {
 
 std::string Markdown(const ObserverComparison& c, const ObserverComparisonOptions& o) {
   std::ostringstream s;
-  std::string channel = c.estimate_pattern;
-  channel.replace(channel.find("%s"), 2, "<observer>");
+  const std::string channel = ObserverColumn(c.estimate_pattern, "<observer>");
   s << "Observer comparison (paper Sec. IV-C, Table I): " << o.disturbance << ", " << o.runs << " runs of " << o.duration_s
     << " s at " << o.speed << " m/s, gyro noise " << o.gyro_noise << " rad/s (eq. 32), MSE of " << channel
     << " against " << c.truth_column << " after " << o.t0_s << " s, in (" << c.unit << ")^2\n\n";

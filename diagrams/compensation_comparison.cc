@@ -5,26 +5,12 @@
 #include <sstream>
 
 #include "diagrams/estimate_error.h"
+#include "diagrams/observer_comparison.h"
 
 namespace braver {
 namespace {
 
 const char* const kAxes[6] = {"f_ext_%s_x", "f_ext_%s_y", "f_ext_%s_z", "tau_ext_%s_x", "tau_ext_%s_y", "tau_ext_%s_z"};
-
-std::string Column(const char* pattern, const std::string& name) {
-  std::string s = pattern;
-  s.replace(s.find("%s"), 2, name);
-  return s;
-}
-
-double Mean(const LogSink& log, const Context& ctx, const std::string& column, double t0) {
-  const auto t = log.Series(ctx, "t"), v = log.Series(ctx, column);
-  double sum = 0.0;
-  long n = 0;
-  for (size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= t0 - 1e-9) sum += v[k], ++n;
-  return n ? sum / static_cast<double>(n) : 0.0;
-}
 
 }  // namespace
 
@@ -51,8 +37,8 @@ std::vector<CompensationVariant> CompareCompensation(const CompensationCompariso
     r.pitch_rms_deg = kDeg * LogRms(log, ctx, "pitch", 0.0, o.t0_s);
     r.roll_rms_deg = kDeg * LogRms(log, ctx, "roll", 0.0, o.t0_s);
     for (int a = 0; a < 6; ++a) {
-      r.wrench_true_mean[a] = Mean(log, ctx, Column(kAxes[a], "true"), o.t0_s);
-      r.estimate_rmse[a] = LogRmse(log, ctx, Column(kAxes[a], estimate), Column(kAxes[a], "true"), o.t0_s);
+      r.wrench_true_mean[a] = LogMean(log, ctx, ObserverColumn(kAxes[a], "true"), o.t0_s);
+      r.estimate_rmse[a] = LogRmse(log, ctx, ObserverColumn(kAxes[a], estimate), ObserverColumn(kAxes[a], "true"), o.t0_s);
     }
     if (on_log) on_log(r.name, result);
     out.push_back(r);

@@ -40,6 +40,15 @@ double LogRmseToMovingAverage(const LogSink& log, const Context& ctx, const std:
   return Rmse(log.Series(ctx, "t"), log.Series(ctx, estimate), avg, t0);
 }
 
+double LogMean(const LogSink& log, const Context& ctx, const std::string& column, double t0) {
+  const auto t = log.Series(ctx, "t"), a = log.Series(ctx, column);
+  double sum = 0.0;
+  long n = 0;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 - 1e-9) sum += a[k], ++n;
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
 double LogRms(const LogSink& log, const Context& ctx, const std::string& column, double about, double t0) {
   const auto a = log.Series(ctx, column);
   return Rmse(log.Series(ctx, "t"), a, std::vector<double>(a.size(), about), t0);

@@ -15,6 +15,8 @@ double LogRmse(const LogSink& log, const Context& ctx, const std::string& estima
                double t0_s = 0.0);
 double LogRmseToMovingAverage(const LogSink& log, const Context& ctx, const std::string& estimate,
                               const std::string& reference, int window, double t0_s = 0.0);
+// Mean of one column over the rows with t >= t0.
+double LogMean(const LogSink& log, const Context& ctx, const std::string& column, double t0_s = 0.0);
 // RMS of one column about a constant (e.g. a lateral CoM deviation from the start value).
 double LogRms(const LogSink& log, const Context& ctx, const std::string& column, double about, double t0_s = 0.0);
 

@@ -6,14 +6,10 @@
 #include "systems/framework/input_error.h"
 
 namespace braver {
-namespace {
-
-std::string Column(const std::string& pattern, const std::string& name) {
+std::string ObserverColumn(const std::string& pattern, const std::string& name) {
   const size_t at = pattern.find("%s");
   return pattern.substr(0, at) + name + pattern.substr(at + 2);
 }
-
-}  // namespace
 
 ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
   if (o.runs < 1) throw InputError("observer comparison: runs must be >= 1, got " + std::to_string(o.runs));
@@ -22,7 +18,7 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
   const bool force = spec.front().kind() == DisturbanceSpec::Kind::kForce;
   ObserverComparison c;
   c.estimate_pattern = std::string(force ? "f_ext_" : "tau_ext_") + "%s_" + axis;
-  c.truth_column = Column(c.estimate_pattern, "true");
+  c.truth_column = ObserverColumn(c.estimate_pattern, "true");
   c.unit = force ? "N" : "N m";
   for (const auto& obs : o.observers) c.scores.push_back({ObserverName(obs), {}, 0.0, 0.0});
   for (int r = 0; r < o.runs; ++r) {
@@ -36,7 +32,7 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
     const WalkResult result = RunWalk(w);
     if (result.summary.fell) ++c.falls;
     for (auto& s : c.scores) {
-      const double e = LogRmse(*result.loop.log, result.log_context(), Column(c.estimate_pattern, s.name), c.truth_column, o.t0_s);
+      const double e = LogRmse(*result.loop.log, result.log_context(), ObserverColumn(c.estimate_pattern, s.name), c.truth_column, o.t0_s);
       s.mse.push_back(e * e);
     }
   }

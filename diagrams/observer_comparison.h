@@ -38,6 +38,10 @@ struct ObserverComparison {
   int falls = 0;                 // runs in which the robot fell (their samples still count)
 };
 
+// A log column from a pattern with "%s" for the observer's log name:
+// ObserverColumn("tau_ext_%s_x", "gm10") = "tau_ext_gm10_x".
+std::string ObserverColumn(const std::string& pattern, const std::string& name);
+
 // InputError for a bad disturbance or observer name, or runs < 1.
 ObserverComparison CompareObservers(const ObserverComparisonOptions& options);
 

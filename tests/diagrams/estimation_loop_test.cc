@@ -7,6 +7,7 @@
 #include <string>
 
 #include "diagrams/estimate_error.h"
+#include "diagrams/observer_comparison.h"
 #include "diagrams/walk_run.h"
 
 namespace braver {
@@ -26,12 +27,6 @@ struct SineCase {
   const char* truth;
   double maf_tolerance;  // RMSE bound of the proposed estimate against the moving average of the truth
 };
-
-std::string Column(const char* pattern, const char* name) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, pattern, name);
-  return buf;
-}
 
 const SineCase kForce{"force:y:sine:amp=10:period=2", "f_ext_%s_y", "f_ext_true_y", 2.0};
 const SineCase kTorque{"torque:x:sine:amp=2.5:period=2", "tau_ext_%s_x", "tau_ext_true_x", 0.5};
@@ -58,11 +53,11 @@ TEST_P(SineTracking, ProposedEstimateIsTheMovingAverageOfTheTruth) {
   const WalkResult r = RunSide(c, 0.0);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const auto& log = *r.loop.log;
-  const std::string proposed = Column(c.column, "proposed");
+  const std::string proposed = ObserverColumn(c.column, "proposed");
   const double to_maf = LogRmseToMovingAverage(log, r.log_context(), proposed, c.truth, 200, 2.0);
   const double to_truth = LogRmse(log, r.log_context(), proposed, c.truth, 2.0);
   std::printf("%s: proposed RMSE %.3f against the truth, %.3f against MAF(truth)", c.disturbance, to_truth, to_maf);
-  for (const char* gm : kGm) std::printf(", %s %.3f", gm, LogRmse(log, r.log_context(), Column(c.column, gm), c.truth, 2.0));
+  for (const char* gm : kGm) std::printf(", %s %.3f", gm, LogRmse(log, r.log_context(), ObserverColumn(c.column, gm), c.truth, 2.0));
   std::printf("\n");
   EXPECT_LE(to_maf, c.maf_tolerance);
   // The error against the truth is the moving average's: within 10 % of it.
@@ -78,10 +73,10 @@ TEST_P(SineTracking, ProposedBeatsEveryGmObserverUnderThePapersGyroNoise) {
   const WalkResult r = RunSide(c, 1.0);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const auto& log = *r.loop.log;
-  const double proposed = LogRmse(log, r.log_context(), Column(c.column, "proposed"), c.truth, 2.0);
+  const double proposed = LogRmse(log, r.log_context(), ObserverColumn(c.column, "proposed"), c.truth, 2.0);
   std::printf("%s, gyro noise 1 rad/s: proposed %.3f", c.disturbance, proposed);
   for (const char* gm : kGm) {
-    const double e = LogRmse(log, r.log_context(), Column(c.column, gm), c.truth, 2.0);
+    const double e = LogRmse(log, r.log_context(), ObserverColumn(c.column, gm), c.truth, 2.0);
     std::printf(", %s %.3f", gm, e);
     EXPECT_LT(proposed, e) << gm;
   }
