@@ -43,7 +43,6 @@ endfunction()
 
 # Everything includes from the repository root: #include "systems/framework/system.h".
 include_directories(${CMAKE_SOURCE_DIR})
-add_compile_definitions(BRAVER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # braver_library(NAME [PUBLIC deps...]): a library from every .cc file of the current folder.
 function(braver_library name)
@@ -66,6 +65,7 @@ add_subdirectory(systems/primitives)
 add_subdirectory(solvers)
 add_subdirectory(plants)
 add_subdirectory(systems/sensors)
+add_subdirectory(systems/common)
 add_subdirectory(systems/controllers)
 add_subdirectory(systems/estimators)
 add_subdirectory(diagrams)

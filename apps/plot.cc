@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include "systems/framework/data_path.h"
 
 namespace braver {
 
@@ -13,7 +14,7 @@ static std::string Quote(const std::string& s) {
 
 bool Plot(const std::string& log_csv, const std::string& png, const std::vector<std::string>& panels,
           const std::string& title) {
-  std::string cmd = "/usr/bin/python3 " + Quote(std::string(BRAVER_SOURCE_DIR) + "/scripts/plot_log.py") + " " +
+  std::string cmd = "/usr/bin/python3 " + Quote(DataPath("scripts/plot_log.py")) + " " +
                     Quote(log_csv) + " " + Quote(png);
   for (const auto& p : panels) cmd += " " + Quote(p);
   cmd += " --title " + Quote(title);

@@ -9,6 +9,7 @@
 #include "systems/framework/input_error.h"
 #include "systems/controllers/controller_params.h"
 #include "systems/framework/params.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -59,6 +60,6 @@ void LoadControllerConfig(const std::string& path, ControllerConfig* c) {
   LoadControllerConfigText(s.str(), path, c);
 }
 
-std::string DefaultControllerConfigPath() { return std::string(BRAVER_SOURCE_DIR) + "/diagrams/config/controller.yaml"; }
+std::string DefaultControllerConfigPath() { return DataPath("diagrams/config/controller.yaml"); }
 
 }  // namespace braver

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "systems/framework/input_error.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -95,7 +96,7 @@ struct XmlJoint {
 }  // namespace
 
 std::string UrdfModel::BraverUrdfPath() {
-  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/braver.urdf";
+  return DataPath("plants/models/braver.urdf");
 }
 
 UrdfModel UrdfModel::FromFile(const std::string& path) {

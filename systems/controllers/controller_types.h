@@ -4,33 +4,14 @@
 #include <Eigen/Core>
 
 #include "plants/plant_ports.h"
+#include "systems/common/gait_state.h"
+#include "systems/common/robot_dimensions.h"
 #include "systems/framework/log_traits.h"
 
 namespace braver {
 
-using Vector6d = Eigen::Matrix<double, 6, 1>;
-using Vector12d = Eigen::Matrix<double, 12, 1>;
-using Vector13d = Eigen::Matrix<double, 13, 1>;
-using Matrix12d = Eigen::Matrix<double, 12, 12>;
-using Matrix3x12d = Eigen::Matrix<double, 3, 12>;
-
-constexpr int kNumLegs = 2;
-constexpr int kNv = 12;          // generalized velocities: 6 base + 6 joints
-constexpr int kNumJoints = 6;
-
 // RobotState (q, v) is defined with the plant's ports: plants/plant_ports.h.
-
-// Gait scheduler output, per leg.
-struct GaitState {
-  static constexpr const char* kTypeName = "GaitState";
-  double phase[kNumLegs] = {0, 0};        // position in the leg's gait cycle, [0, 1)
-  bool stance[kNumLegs] = {true, true};   // planned contact
-  double stance_progress[kNumLegs] = {0.5, 0.5};  // [0, 1] through the stance phase (1 in swing)
-  double swing_progress[kNumLegs] = {0, 0};   // [0, 1] through the swing phase (0 in stance)
-  double swing_duration = 0.18;           // s
-  double stance_duration = 0.22;          // s
-  bool walking = false;                   // false during the initial standing period
-};
+// GaitState (the gait scheduler output) is in systems/common/gait_state.h.
 
 // Foot placement output: where each swing foot lifted off and where it will touch down.
 struct FootTargets {

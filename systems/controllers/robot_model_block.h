@@ -10,16 +10,12 @@
 #include <string>
 
 #include "plants/robot_model.h"
+#include "systems/common/model_view.h"
 #include "systems/controllers/controller_types.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
 
 namespace braver {
-
-struct ModelView {
-  static constexpr const char* kTypeName = "ModelView";
-  const RobotModel* model = nullptr;  // updated at this tick's state
-};
 
 class RobotModelBlock final : public System {
  public:

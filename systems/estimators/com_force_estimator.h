@@ -39,7 +39,7 @@
 
 #include <Eigen/Core>
 
-#include "systems/controllers/robot_model_block.h"
+#include "systems/common/model_view.h"
 #include "systems/estimators/estimator_health.h"
 #include "systems/estimators/step_cache.h"
 #include "systems/estimators/imu_reading.h"

@@ -6,7 +6,8 @@
 #include <Eigen/Core>
 
 #include "plants/robot_model.h"
-#include "systems/controllers/controller_types.h"
+#include "systems/common/gait_state.h"
+#include "systems/common/robot_dimensions.h"
 #include "systems/estimators/imu_reading.h"
 #include "systems/estimators/joint_reading.h"
 

@@ -58,8 +58,9 @@
 
 #include <Eigen/Core>
 
-#include "systems/controllers/controller_types.h"
-#include "systems/controllers/robot_model_block.h"
+#include "systems/common/gait_state.h"
+#include "systems/common/robot_dimensions.h"
+#include "systems/common/model_view.h"
 #include "systems/estimators/estimator_health.h"
 #include "systems/estimators/step_cache.h"
 #include "systems/framework/context.h"

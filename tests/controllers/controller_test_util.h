@@ -11,6 +11,7 @@
 #include "systems/controllers/controller_types.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
+#include "systems/framework/data_path.h"
 
 namespace braver::test {
 
@@ -19,7 +20,7 @@ constexpr double kFootRadius = 0.022;
 constexpr double kPeriod = 2e-3;  // the controllers' 500 Hz
 
 inline const std::string& BraverUrdf() {
-  static const std::string path = std::string(BRAVER_SOURCE_DIR) + "/plants/models/braver.urdf";
+  static const std::string path = DataPath("plants/models/braver.urdf");
   return path;
 }
 

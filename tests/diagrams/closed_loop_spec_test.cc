@@ -10,6 +10,7 @@
 #include "systems/framework/diagram_spec.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/simulator.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -29,7 +30,7 @@ TEST(ClosedLoopSpec, SameGraphAndSameRunAsTheCppWiring) {
   WalkOptions o;  // defaults: 0.05 m/s, no disturbance, 30 s log
   o.sensors = false;  // the spec is the bare loop of Fig. 2 (true state, no estimators)
   WalkLoop code = BuildWalkLoop(o);
-  auto spec = BuildDiagramFromSpecFile(std::string(BRAVER_SOURCE_DIR) + "/diagrams/specs/closed_loop.yaml", MakeBlockLibrary());
+  auto spec = BuildDiagramFromSpecFile(DataPath("diagrams/specs/closed_loop.yaml"), MakeBlockLibrary());
   EXPECT_EQ(ToDot(*spec), ToDot(*code.diagram));
   const auto& spec_log = static_cast<const LogSink&>(*spec->FindChild("log"));
   const std::string a = Csv(*code.diagram, *code.log, 3.0, "cl_code.csv");

@@ -9,6 +9,7 @@
 #include "systems/framework/diagram_spec.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/simulator.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -30,7 +31,7 @@ std::string RunToCsv(const Diagram& d, const LogSink& log, double t, const std::
 
 TEST(FilterDemo, SpecFileBuildsTheSameDiagramAsTheCppBuilder) {
   FilterDemo code = BuildFilterDemo();
-  auto spec = BuildDiagramFromSpecFile(std::string(BRAVER_SOURCE_DIR) + "/diagrams/specs/filter_demo.yaml",
+  auto spec = BuildDiagramFromSpecFile(DataPath("diagrams/specs/filter_demo.yaml"),
                                        MakeBlockLibrary());
   EXPECT_EQ(ToDot(*spec), ToDot(*code.diagram));
   const auto& spec_log = static_cast<const LogSink&>(*spec->FindChild("log"));

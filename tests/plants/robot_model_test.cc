@@ -11,6 +11,7 @@
 #include <random>
 
 #include "tests/plants/mujoco_reference.h"
+#include "systems/framework/data_path.h"
 
 // Counts every global operator new in this test binary (for the allocation test).
 namespace {
@@ -37,7 +38,7 @@ namespace {
 using testing::MujocoReference;
 
 std::string ModelPath(const std::string& file) {
-  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/" + file;
+  return DataPath("plants/models/" + file);
 }
 
 // A random state: torso anywhere within 1 m, any orientation, joints within their limits,

@@ -9,12 +9,13 @@
 
 #include "plants/robot_model.h"
 #include "plants/simbody_plant.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
 
 std::string ModelPath(const std::string& file) {
-  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/" + file;
+  return DataPath("plants/models/" + file);
 }
 
 PlantConfig Bare() {

@@ -10,6 +10,7 @@
 
 #include "plants/robot_model.h"
 #include "systems/framework/input_error.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -18,7 +19,7 @@ constexpr double kG = 9.81;
 constexpr double kTick = 0.002;  // the controller rate
 
 std::string ModelPath(const std::string& file) {
-  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/" + file;
+  return DataPath("plants/models/" + file);
 }
 
 Eigen::VectorXd Stance() {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "systems/framework/input_error.h"
+#include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
@@ -15,7 +16,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 std::string ModelPath(const std::string& file) {
-  return std::string(BRAVER_SOURCE_DIR) + "/plants/models/" + file;
+  return DataPath("plants/models/" + file);
 }
 
 TEST(UrdfModelTest, BraverJointOrderAndNames) {
