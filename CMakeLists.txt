@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(braver LANGUAGES CXX C)
+project(braver VERSION 0.8.0 LANGUAGES CXX C)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,19 +45,29 @@ endfunction()
 # Everything includes from the repository root: #include "systems/framework/system.h".
 include_directories(${CMAKE_SOURCE_DIR})
 
-# braver_library(NAME [PUBLIC deps...]): a library from every .cc file of the current folder.
+# braver_library(NAME [PUBLIC deps...]): a library from every .cc file of the current folder,
+# installed with its headers (include/braver/<folder>/) and exported as braver::<NAME without
+# the braver_ prefix> (braver_framework -> braver::framework).
 function(braver_library name)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
   if(_srcs)
     add_library(${name} STATIC ${_srcs})
+    set(_scope PUBLIC)
   else()
     add_library(${name} INTERFACE)
+    set(_scope INTERFACE)
   endif()
-  if(_srcs)
-    target_link_libraries(${name} PUBLIC ${ARGN})
-  else()
-    target_link_libraries(${name} INTERFACE ${ARGN})
-  endif()
+  target_link_libraries(${name} ${_scope} ${ARGN})
+  target_include_directories(${name} ${_scope} $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/braver>)
+  string(REGEX REPLACE "^braver_" "" _export ${name})
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${_export})
+  add_library(braver::${_export} ALIAS ${name})
+  install(TARGETS ${name} EXPORT braverTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  file(RELATIVE_PATH _rel ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/braver/${_rel}
+          FILES_MATCHING PATTERN "*.h" PATTERN "models" EXCLUDE PATTERN "config" EXCLUDE
+          PATTERN "specs" EXCLUDE PATTERN "sweeps" EXCLUDE PATTERN "node_modules" EXCLUDE)
 endfunction()
 
 enable_testing()
@@ -71,3 +82,4 @@ add_subdirectory(systems/estimators)
 add_subdirectory(diagrams)
 add_subdirectory(apps)
 add_subdirectory(tests)
+include(cmake/install.cmake)

@@ -9,6 +9,7 @@
 #include "apps/graph_command.h"
 #include "apps/model_command.h"
 #include "apps/run_command.h"
+#include "apps/version.h"
 #include "apps/walk_scenario.h"
 #include "diagrams/block_library.h"
 #include "systems/framework/input_error.h"
@@ -52,6 +53,7 @@ void PrintHelp(std::ostream& o) {
   o << "braver: the disturbance estimator and whole-body controller of the BRAVER biped paper, in simulation\n\n"
        "usage: ./braver COMMAND [options]   (./braver COMMAND --help for its options)\n\ncommands:\n";
   for (const auto& c : Commands()) o << "  " << c.name << std::string(10 - std::string(c.name).size(), ' ') << c.summary << "\n";
+  o << "\n  --version  print the version, the commit and the data folder\n";
   o << "\nexit status: 0 done, 1 internal error, 2 bad arguments or input, 3 the robot fell\n";
 }
 
@@ -65,6 +67,15 @@ int RunApp(int argc, char** argv) {
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     PrintHelp(std::cout);
+    return 0;
+  }
+  if (args[0] == "--version" || args[0] == "version") {
+    try {
+      std::cout << VersionText();
+    } catch (const InputError& e) {
+      std::cerr << "braver: " << e.what() << "\n";
+      return 2;
+    }
     return 0;
   }
   for (const auto& c : Commands()) {

@@ -42,3 +42,12 @@ if(BRAVER_BENCHMARKS)
     set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endforeach()
 endif()
+
+# The install and an external project using it (tests/install/install_test.cmake).
+add_test(NAME install_external_project
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(install_external_project PROPERTIES TIMEOUT 600)
+
+# Folders are layers: no include from a folder into one above it (scripts/check-layers).
+add_test(NAME layers_check COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers ${CMAKE_SOURCE_DIR})
