@@ -45,11 +45,9 @@ std::string FindDataDir() {
 
 }  // namespace
 
-std::string DataDir() {
-  // Looked up once; the environment and the executable do not change during a run.
-  static const std::string dir = FindDataDir();
-  return dir;
-}
+// Looked up at each call (a getenv, a readlink and a stat): callers read data files at start-up
+// only, and a test or a long-lived process may change BRAVER_DATA_DIR.
+std::string DataDir() { return FindDataDir(); }
 
 std::string DataPath(const std::string& relative) { return DataDir() + "/" + relative; }
 

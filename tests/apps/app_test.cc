@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "systems/framework/data_path.h"
+
 namespace braver {
 namespace {
 
@@ -35,6 +37,25 @@ TEST(App, HelpListsEverySubcommand) {
   EXPECT_EQ(RunBraver({"--help"}), 0);
   const std::string out = testing::internal::GetCapturedStdout();
   for (const char* c : {"demo", "run", "graph", "blocks", "test", "bench"}) EXPECT_THAT(out, testing::HasSubstr(c));
+}
+
+TEST(App, VersionNamesTheCommitGitReports) {
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(RunBraver({"--version"}), 0);
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_THAT(out, testing::StartsWith("braver "));
+  // The commit as git itself prints it for the source tree the program was built from.
+  const std::string cmd = "git -C '" + DataDir() + "' rev-parse --short=12 HEAD 2>/dev/null";
+  std::string commit;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[64] = {};
+    if (fgets(buf, sizeof(buf), p)) commit = buf;
+    pclose(p);
+  }
+  while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
+  if (commit.empty()) GTEST_SKIP() << "the source tree is not a git checkout";
+  EXPECT_THAT(out, testing::HasSubstr("commit: " + commit));
+  EXPECT_THAT(out, testing::HasSubstr("data: " + DataDir()));
 }
 
 TEST(App, UnwritableOutputsAreClearErrors) {
