@@ -8,6 +8,7 @@
 #include "apps/command.h"
 #include "apps/graph_command.h"
 #include "apps/model_command.h"
+#include "apps/reproduce_command.h"
 #include "apps/run_command.h"
 #include "apps/version.h"
 #include "apps/walk_scenario.h"
@@ -37,6 +38,8 @@ const std::vector<Command>& Commands() {
       {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
       {"blocks", "list the block types a diagram spec can use", BlocksCommand},
       {"model", "print the robot model at one state as JSON: braver model --random SEED|--state FILE --json", ModelCommand},
+      {"reproduce", "the paper reproduced: every experiment, then DIR/report.html and report.md (braver reproduce --help)", ReproduceCommand},
+      {"reproduce-part", "one part of reproduce (run by its pool)", ReproducePartCommand},
       {"test", "build and run the whole test suite (ctest)", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
   };

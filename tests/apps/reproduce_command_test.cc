@@ -1,0 +1,62 @@
+// `braver reproduce --quick` end to end: every part runs as its own process through the pool,
+// and the report has every section, with numbers in every row and verdicts from the rules.
+#include "apps/reproduce_command.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "reports/paper_sections.h"
+
+namespace braver {
+namespace {
+
+std::string Read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(Reproduce, QuickRunWritesEverySectionWithNumbersAndComputedVerdicts) {
+  // ctest runs in the build folder; the pool starts the real program.
+  ASSERT_TRUE(std::filesystem::exists("apps/braver")) << "run from the build folder (ctest does)";
+  setenv("BRAVER_PROGRAM", (std::filesystem::current_path() / "apps/braver").c_str(), 1);
+  const std::string out = testing::TempDir() + "/reproduce_quick";
+  std::filesystem::remove_all(out);
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  const int rc = ReproduceCommand({"--quick", "--jobs", "2", "--out", out});
+  const std::string stdout_text = testing::internal::GetCapturedStdout();
+  const std::string progress = testing::internal::GetCapturedStderr();
+  ASSERT_EQ(rc, 0) << progress;
+  EXPECT_THAT(progress, testing::HasSubstr("8/8"));
+  const std::string md = Read(out + "/report.md"), html = Read(out + "/report.html");
+  for (const char* title : {"Fig. 5", "Fig. 6", "Table I", "Fig. 8", "Fig. 10", "Fig. 12"}) {
+    EXPECT_THAT(md, testing::HasSubstr(title));
+    EXPECT_THAT(html, testing::HasSubstr(title));
+  }
+  EXPECT_THAT(html, testing::HasSubstr("data:image/png;base64,"));
+  // Every summary row names a number of ours and one of the three verdicts.
+  std::istringstream rows(md.substr(md.find("## Summary"), md.find("\n## ", md.find("## Summary") + 1) - md.find("## Summary")));
+  int n = 0;
+  const std::regex row(R"(^\| (fig5|fig6|table1|fig8|fig10|fig12) \|.*\| [^|]*[0-9][^|]* \| (holds|holds in ordering only|does not hold) \|$)");
+  for (std::string line; std::getline(rows, line);)
+    if (line.rfind("| fig", 0) == 0 || line.rfind("| table", 0) == 0) {
+      ++n;
+      EXPECT_TRUE(std::regex_match(line, row)) << line;
+    }
+  EXPECT_GE(n, 13);
+  // The verdicts are those the rules give for the measured numbers, read back from the parts.
+  const auto sections = BuildPaperSections(out + "/runs", LoadPaperResults());
+  for (const auto& s : sections)
+    for (const auto& r : s.rows) EXPECT_THAT(md, testing::HasSubstr("| " + r.ours + " | " + ToString(r.verdict) + " |"));
+}
+
+}  // namespace
+}  // namespace braver
