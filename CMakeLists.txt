@@ -72,6 +72,7 @@ endfunction()
 
 enable_testing()
 add_subdirectory(systems/framework)
+add_subdirectory(sweeps)
 add_subdirectory(systems/primitives)
 add_subdirectory(solvers)
 add_subdirectory(plants)

@@ -2,7 +2,7 @@
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER _srcs EXCLUDE REGEX "main\\.cc$")
 add_library(braver_app_lib STATIC ${_srcs})
-target_link_libraries(braver_app_lib PUBLIC braver_diagrams CLI11::CLI11)
+target_link_libraries(braver_app_lib PUBLIC braver_diagrams braver_sweeps CLI11::CLI11)
 target_include_directories(braver_app_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/braver>)
 set_target_properties(braver_app_lib PROPERTIES EXPORT_NAME app_lib)

@@ -33,7 +33,10 @@ int DropScenario(const std::vector<std::string>& args) {
   app.add_option("--kp", kp, "PD stiffness, N m/rad (every joint)")->capture_default_str()->check(CLI::Range(0.0, 1e4));
   app.add_option("--kd", kd, "PD damping, N m s/rad (every joint)")->capture_default_str()->check(CLI::Range(0.0, 1e3));
   app.add_flag("--plot", plot, "also write DIR/drop.png");
+  bool validate = false;
+  app.add_flag("--validate", validate, "check every flag and value and exit 0 without running");
   if (int rc = Parse(app, args); rc >= 0) return rc;
+  if (validate) return 0;
   o.hold.kp.setConstant(kp);
   o.hold.kd.setConstant(kd);
   PrepareOutputFolder(out);

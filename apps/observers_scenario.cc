@@ -48,10 +48,13 @@ int ObserversScenario(const std::vector<std::string>& args) {
   app.add_option("--from", o.t0_s, "the MSE is taken after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
   app.add_option("--first-seed", o.first_seed, "seed of the first run")->capture_default_str();
+  bool validate = false;
+  app.add_flag("--validate", validate, "check every flag and value and exit 0 without running");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.observers = SplitList(observers);
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
   if (!(o.t0_s < o.duration_s)) throw InputError("--from must be before the end of the run (--duration)");
+  if (validate) return 0;
   PrepareOutputFolder(out);
   const ObserverComparison c = CompareObservers(o);
   std::ofstream csv(out + "/table.csv");

@@ -1,5 +1,7 @@
 #include "apps/walk_scenario.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -10,6 +12,7 @@
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "diagrams/controller_config_file.h"
+#include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
 #include "systems/framework/graphviz.h"
@@ -30,6 +33,28 @@ void WritePlots(const std::string& log, const std::string& out) {
     const std::string png = out + "/" + name + ".png";
     if (Plot(log, png, panels, std::string("walk: ") + name)) std::cout << "wrote " << png << "\n";
   }
+}
+
+// summary.json, with two more fields when the run has force pulses along x or y (pushes; what
+// `braver sweep push-map` reads): push_recovery_s, the largest AnalyzePush recovery time over
+// them (s after the push ends; -1 if one never recovered or the robot fell), and push_peak_dv
+// (m/s, the largest velocity change along a push's axis).
+std::string SummaryJson(const WalkOptions& o, const WalkResult& r) {
+  std::string json = ToJson(r.summary);
+  double recovery = 0.0, peak = 0.0;
+  bool pushed = false;
+  for (const auto& d : o.disturbances) {
+    if (d.kind() != DisturbanceSpec::Kind::kForce || d.shape() != DisturbanceSpec::Shape::kPulse || d.axis() == 2) continue;
+    const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), "xy"[d.axis()], d.start(), d.duration(),
+                                       d.axis() == 0 ? o.speed : o.lateral_speed);
+    recovery = (recovery < 0 || p.recovery_s < 0 || r.summary.fell) ? -1.0 : std::max(recovery, p.recovery_s);
+    peak = std::max(peak, p.peak_dv);
+    pushed = true;
+  }
+  if (!pushed) return json;
+  char fields[128];
+  std::snprintf(fields, sizeof fields, ",\n  \"push_recovery_s\": %.6g,\n  \"push_peak_dv\": %.6g\n}\n", recovery, peak);
+  return json.substr(0, json.rfind('}') - 1) + fields;
 }
 
 }  // namespace
@@ -55,6 +80,8 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--seed", seed, "seed of every random source (sensor noise)")->capture_default_str();
   app.add_flag("--plot", plot, "also write PNG plots");
   app.add_option("--graph", graph, "draw the diagram these flags wire (.svg, .png or .dot) and exit without running it");
+  bool validate = false;
+  app.add_flag("--validate", validate, "check every flag and value (and the --config file) and exit 0 without running");
   std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
   app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | gm")
       ->capture_default_str()->check(CLI::IsMember({"proposed", "gm"}));
@@ -81,6 +108,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   o.imu.seed = seed;
   o.observers = SplitList(observers);
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
+  if (validate) return 0;
   if (!graph.empty()) {
     CheckWritableFile(graph);
     const WalkLoop loop = BuildWalkLoop(o);
@@ -92,7 +120,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   WalkResult r = RunWalk(o);
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
-  std::ofstream(out + "/summary.json") << ToJson(r.summary);
+  std::ofstream(out + "/summary.json") << SummaryJson(o, r);
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "") << "\n";
   if (plot) {

@@ -21,6 +21,7 @@ braver_add_tests(controllers braver_controllers)
 braver_add_tests(estimators braver_estimators)
 braver_add_tests(diagrams braver_diagrams)
 braver_add_tests(apps braver_app_lib)
+braver_add_tests(sweeps braver_sweeps)
 
 if(BRAVER_BENCHMARKS)
   # tests/bench/bench_<name>.cc -> build/tests/bench/bench_<name>, run by `./braver bench <name>`.

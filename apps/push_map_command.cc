@@ -1,0 +1,143 @@
+#include "apps/push_map_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "apps/cli.h"
+#include "apps/output_folder.h"
+#include "apps/sweep_command.h"
+#include "sweeps/flat_json.h"
+#include "sweeps/manifest.h"
+#include "sweeps/parallel_backend.h"
+#include "systems/framework/data_path.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+struct Cell {
+  double survived = 0.0, recovered = 0.0;  // largest impulse, N s (0: none)
+};
+
+std::string Num(double x) { return AxisNumber(x); }
+
+}  // namespace
+
+int PushMapCommand(const std::vector<std::string>& args) {
+  CLI::App app("The push-recovery map: 0.1 s pushes while walking at every direction x impulse x gait phase, "
+               "run as a sweep (any backend); survival and recovery time per point, the envelope (largest impulse "
+               "survived per direction and phase) in DIR/envelope.csv|md|png and a heatmap per direction.",
+               "sweep push-map");
+  SweepCli c;
+  int directions = 8, phases = 8;
+  std::string impulses = "2,4,6,8,10";
+  double speed = 0.1, push_at = 4.3, cycle = 0.4, after = 3.0;
+  std::vector<std::string> walk_args;
+  AddSweepOptions(app, &c);
+  app.add_option("--directions", directions, "push directions, evenly spaced from 0 deg (forward, +x) counter-clockwise")
+      ->capture_default_str()->check(CLI::Range(1, 360));
+  app.add_option("--impulses", impulses, "push impulses, N s, comma-separated (force = impulse / 0.1 s)")->capture_default_str();
+  app.add_option("--phases", phases, "push start times per gait cycle")->capture_default_str()->check(CLI::Range(1, 100));
+  app.add_option("--speed", speed, "commanded forward speed, m/s")->capture_default_str();
+  app.add_option("--push-at", push_at, "start of the phase-0 push, s (4.3: a cycle boundary of the gait, which starts at 0.3 s)")
+      ->capture_default_str()->check(CLI::Range(1.0, 600.0));
+  app.add_option("--cycle", cycle, "the gait cycle the phases divide, s (controller gait.cycle_s)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--after", after, "simulated time after the latest push ends, s (recovery is judged on a 1 s hold)")
+      ->capture_default_str()->check(CLI::Range(1.0, 60.0));
+  app.add_option("--walk-arg", walk_args, "one more `run walk` argument for every point, repeatable, e.g. --walk-arg=--compensation --walk-arg=on");
+  if (int rc = Parse(app, args); rc >= 0) return rc;
+  std::vector<double> js;
+  for (const auto& s : SplitList(impulses)) {
+    char* end = nullptr;
+    const double j = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0' || !(j > 0) || !std::isfinite(j))
+      throw InputError("--impulses: '" + s + "' is not a positive number of N s; e.g. --impulses 2,4,6");
+    js.push_back(j);
+  }
+  if (js.empty()) throw InputError("--impulses needs at least one impulse, e.g. --impulses 2,4,6");
+  const double pulse = 0.1, duration = push_at + cycle + pulse + after;
+  SweepPlan plan;
+  plan.scenario = "walk";
+  plan.axis_names = {"direction_deg", "impulse_ns", "phase"};
+  for (int d = 0; d < directions; ++d) {
+    const double deg = 360.0 * d / directions, rad = deg * M_PI / 180.0;
+    for (double j : js) {
+      for (int k = 0; k < phases; ++k) {
+        SweepPoint p;
+        p.index = static_cast<int>(plan.points.size());
+        p.axis_values = {{"direction_deg", Num(deg)}, {"impulse_ns", Num(j)}, {"phase", Num(static_cast<double>(k) / phases)}};
+        p.args = {"run", "walk", "--speed", Num(speed), "--duration", Num(duration)};
+        const std::string start = Num(push_at + cycle * k / phases);
+        const double fx = j / pulse * std::cos(rad), fy = j / pulse * std::sin(rad);
+        for (const auto& [axis, f] : {std::pair{"x", fx}, std::pair{"y", fy}}) {
+          if (std::abs(f) < 1e-9 * j / pulse) continue;
+          p.args.push_back("--disturbance");
+          p.args.push_back(std::string("force:") + axis + ":pulse:amp=" + Num(f) + ":start=" + start + ":duration=" + Num(pulse));
+        }
+        p.args.insert(p.args.end(), walk_args.begin(), walk_args.end());
+        p.Seal();
+        plan.points.push_back(std::move(p));
+      }
+    }
+  }
+  SweepReport report;
+  const int rc = RunSweepPlan(plan, c, &report);
+  if (c.dry_run) return rc;
+
+  // The envelope: per direction and phase, the largest impulse survived / recovered from.
+  const Manifest manifest(c.out);
+  std::map<std::pair<std::string, std::string>, Cell> env;
+  std::ofstream points(c.out + "/push_map.csv");
+  points << "direction_deg,impulse_ns,phase,survived,recovery_s,peak_dv_mps\n";
+  for (const auto& p : plan.points) {
+    const auto o = manifest.Recorded(p);
+    std::map<std::string, std::string> s;
+    for (auto& [k, v] : ReadFlatJson(manifest.RunDir(p) + "/summary.json")) s[k] = v;
+    const bool survived = o && o->status() == PointOutcome::Status::kOk;
+    const double rec = s.count("push_recovery_s") ? std::atof(s["push_recovery_s"].c_str()) : -1.0;
+    const double j = std::atof(p.axis_values[1].second.c_str());
+    Cell& cell = env[{p.axis_values[0].second, p.axis_values[2].second}];
+    if (survived) cell.survived = std::max(cell.survived, j);
+    if (survived && rec >= 0) cell.recovered = std::max(cell.recovered, j);
+    points << p.axis_values[0].second << "," << p.axis_values[1].second << "," << p.axis_values[2].second << ","
+           << (survived ? 1 : 0) << "," << (survived ? Num(rec) : "") << "," << s["push_peak_dv"] << "\n";
+  }
+  points.close();
+  std::ofstream csv(c.out + "/envelope.csv");
+  csv << "direction_deg,phase,max_impulse_survived_ns,max_impulse_recovered_ns\n";
+  std::ostringstream md;
+  md << "Push-recovery envelope: the largest impulse (N s, 0.1 s pushes) survived, per direction and gait phase; "
+        "in brackets the largest recovered from (1 s hold within tolerance). Walking at "
+     << speed << " m/s; impulses " << impulses << "\n\n| direction (deg) |";
+  for (int k = 0; k < phases; ++k) md << " phase " << Num(static_cast<double>(k) / phases) << " |";
+  md << " min |\n|---|";
+  for (int k = 0; k <= phases; ++k) md << "---|";
+  md << "\n";
+  for (int d = 0; d < directions; ++d) {
+    const std::string deg = Num(360.0 * d / directions);
+    md << "| " << deg << " |";
+    double lo = 1e300;
+    for (int k = 0; k < phases; ++k) {
+      const std::string ph = Num(static_cast<double>(k) / phases);
+      const Cell cell = env[{deg, ph}];
+      csv << deg << "," << ph << "," << Num(cell.survived) << "," << Num(cell.recovered) << "\n";
+      md << " " << Num(cell.survived) << " (" << Num(cell.recovered) << ") |";
+      lo = std::min(lo, cell.survived);
+    }
+    md << " " << Num(lo) << " |\n";
+  }
+  std::ofstream(c.out + "/envelope.md") << md.str();
+  csv.close();
+  std::cout << md.str() << "\nwrote " << c.out << "/envelope.csv, envelope.md and push_map.csv\n";
+  const std::string cmd = "/usr/bin/python3 " + ParallelBackend::Quote(DataPath("scripts/plot_push_map.py")) + " " + ParallelBackend::Quote(c.out);
+  if (std::system(cmd.c_str()) == 0) std::cout << "wrote " << c.out << "/envelope.png and heatmap_*.png\n";
+  else std::cerr << "braver sweep push-map: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
+  return rc;
+}
+
+}  // namespace braver

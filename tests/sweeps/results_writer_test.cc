@@ -1,0 +1,71 @@
+// ResultsWriter: one row per point, the union of the summary fields, statuses and quoting.
+#include "sweeps/results_writer.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace braver {
+namespace {
+
+std::string Read(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(ResultsWriter, OneRowPerPointWithEverySummaryField) {
+  const std::string dir = testing::TempDir() + "/results_writer";
+  std::filesystem::remove_all(dir);
+  SweepPlan plan;
+  plan.scenario = "walk";
+  plan.axis_names = {"speed"};
+  std::vector<std::optional<PointOutcome>> outcomes;
+  const char* summaries[] = {"{\"fell\": false, \"reason\": \"\", \"mean_speed_x\": 0.1}",
+                             "{\"fell\": true, \"reason\": \"pitch, roll\", \"extra\": [1, 2]}", nullptr};
+  for (int i = 0; i < 3; ++i) {
+    SweepPoint p;
+    p.index = i;
+    p.axis_values = {{"speed", std::to_string(i)}};
+    p.args = {"run", "walk", std::to_string(i)};
+    p.Seal();
+    std::filesystem::create_directories(dir + "/runs/" + p.id);
+    if (summaries[i]) std::ofstream(dir + "/runs/" + p.id + "/summary.json") << summaries[i];
+    PointOutcome o;
+    o.key = p.key;
+    o.exit_status = i == 0 ? 0 : i == 1 ? 3 : 1;
+    o.wall_s = 0.5;
+    o.stderr_tail = i == 2 ? "bad \"thing\"\nsecond line" : "";
+    outcomes.push_back(o);
+    plan.points.push_back(p);
+  }
+  outcomes.push_back(std::nullopt);
+  SweepPoint never;
+  never.index = 3;
+  never.axis_values = {{"speed", "3"}};
+  never.Seal();
+  plan.points.push_back(never);
+  ResultsWriter::Write(dir, plan, outcomes);
+  const std::string csv = Read(dir + "/results.csv");
+  std::istringstream lines(csv);
+  std::string header, r0, r1, r2, r3;
+  std::getline(lines, header);
+  std::getline(lines, r0);
+  std::getline(lines, r1);
+  std::getline(lines, r2);
+  std::getline(lines, r3);
+  EXPECT_EQ(header, "point,id,speed,status,exit_status,fell,reason,mean_speed_x,extra_0,extra_1,point_wall_s,run_dir,error");
+  EXPECT_EQ(r0, "0," + plan.points[0].id + ",0,ok,0,false,,0.1,,,0.5,runs/" + plan.points[0].id + ",");
+  EXPECT_EQ(r1, "1," + plan.points[1].id + ",1,fell,3,true,\"pitch, roll\",,1,2,0.5,runs/" + plan.points[1].id + ",");
+  EXPECT_EQ(r2, "2," + plan.points[2].id + ",2,failed,1,,,,,,0.5,runs/" + plan.points[2].id +
+                    ",\"exit 1: bad \"\"thing\"\" | second line\"");
+  EXPECT_EQ(r3, "3," + never.id + ",3,pending,,,,,,,,runs/" + never.id + ",");
+  EXPECT_THAT(Read(dir + "/results.md"), testing::HasSubstr("4 points, 1 ok, 1 fell, 1 failed, 1 not run"));
+}
+
+}  // namespace
+}  // namespace braver
