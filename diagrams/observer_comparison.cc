@@ -11,7 +11,7 @@ std::string ObserverColumn(const std::string& pattern, const std::string& name) 
   return pattern.substr(0, at) + name + pattern.substr(at + 2);
 }
 
-ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
+ObserverComparison EmptyComparison(const ObserverComparisonOptions& o) {
   if (o.runs < 1) throw InputError("observer comparison: runs must be >= 1, got " + std::to_string(o.runs));
   const std::vector<DisturbanceSpec> spec = DisturbanceSpec::ParseAll({o.disturbance});
   const char axis = "xyz"[spec.front().axis()];
@@ -21,6 +21,21 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
   c.truth_column = ObserverColumn(c.estimate_pattern, "true");
   c.unit = force ? "N" : "N m";
   for (const auto& obs : o.observers) c.scores.push_back({ObserverName(obs), {}, 0.0, 0.0});
+  return c;
+}
+
+void FinishScores(ObserverComparison* c) {
+  for (auto& s : c->scores) {
+    const double n = static_cast<double>(s.mse.size());
+    s.mse_mean = s.mse_var = 0.0;
+    for (double m : s.mse) s.mse_mean += m / n;
+    for (double m : s.mse) s.mse_var += (m - s.mse_mean) * (m - s.mse_mean) / n;
+  }
+}
+
+ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
+  ObserverComparison c = EmptyComparison(o);
+  const std::vector<DisturbanceSpec> spec = DisturbanceSpec::ParseAll({o.disturbance});
   for (int r = 0; r < o.runs; ++r) {
     WalkOptions w;
     w.duration_s = o.duration_s;
@@ -36,10 +51,7 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
       s.mse.push_back(e * e);
     }
   }
-  for (auto& s : c.scores) {
-    for (double m : s.mse) s.mse_mean += m / o.runs;
-    for (double m : s.mse) s.mse_var += (m - s.mse_mean) * (m - s.mse_mean) / o.runs;
-  }
+  FinishScores(&c);
   return c;
 }
 

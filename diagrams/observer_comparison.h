@@ -44,5 +44,10 @@ std::string ObserverColumn(const std::string& pattern, const std::string& name);
 
 // InputError for a bad disturbance or observer name, or runs < 1.
 ObserverComparison CompareObservers(const ObserverComparisonOptions& options);
+// The comparison's channel and observers with no runs yet (what CompareObservers starts from;
+// runs done elsewhere, e.g. as processes, append to each score's mse and call FinishScores).
+ObserverComparison EmptyComparison(const ObserverComparisonOptions& options);
+// mse_mean and mse_var of every score from its per-run mse.
+void FinishScores(ObserverComparison* comparison);
 
 }  // namespace braver
