@@ -22,6 +22,11 @@ braver_add_tests(estimators braver_estimators)
 braver_add_tests(diagrams braver_diagrams)
 braver_add_tests(apps braver_app_lib)
 braver_add_tests(sweeps braver_sweeps)
+# The sweep tests run the braver executable; the Slurm one starts daemons (a timeout stops it).
+add_dependencies(apps_sweep_command_test braver)
+add_dependencies(apps_sweep_slurm_test braver)
+set_tests_properties(apps_sweep_slurm_test PROPERTIES TIMEOUT 180)
+set_tests_properties(apps_sweep_command_test PROPERTIES TIMEOUT 300)
 
 if(BRAVER_BENCHMARKS)
   # tests/bench/bench_<name>.cc -> build/tests/bench/bench_<name>, run by `./braver bench <name>`.

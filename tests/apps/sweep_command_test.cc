@@ -1,0 +1,189 @@
+// `braver sweep` end to end with the real executable: each point's summary equals the point run
+// alone; a killed sweep resumes without rerunning finished points; GNU parallel gives the same
+// results as the local pool; failures (a bad run, a timeout) are recorded and retried on
+// request; bad sweeps exit 2 before anything runs; `run observers --jobs` gives the same table.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "tests/apps/sweep_test_util.h"
+#include "sweeps/point_outcome.h"
+
+namespace braver {
+namespace {
+
+using namespace sweep_test;
+using testing::HasSubstr;
+namespace fs = std::filesystem;
+
+// The local sweep, run once for the tests that compare with it.
+const std::string& LocalSweep() {
+  static const std::string dir = [] {
+    const std::string d = Fresh("sweep_local");
+    const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/out", "--jobs", "2"});
+    EXPECT_EQ(r.exit_status, 0) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("8 points (8 run now, 0 already done): 8 ok, 0 fell, 0 failed"));
+    return d + "/out";
+  }();
+  return dir;
+}
+
+TEST(SweepCommand, EachPointGivesTheSummaryOfRunningItAlone) {
+  const std::vector<Row> rows = ReadResults(LocalSweep());
+  ASSERT_EQ(rows.size(), 8u);
+  const std::string d = Fresh("sweep_alone");
+  std::set<std::string> seen;
+  for (const Row& row : rows) {
+    EXPECT_EQ(row.at("status"), "ok");
+    // The point by hand: its own config file and flags, from the axis values only.
+    const std::string cfg = d + "/k_v.yaml", out = d + "/run";
+    std::ofstream(cfg) << "foot_placement:\n  k_v: " << row.at("foot_placement.k_v") << "\n";
+    const auto r = RunBraver({"run", "walk", "--duration", "1", "--disturbance",
+                              "force:y:step:amp=" + row.at("amp") + ":start=0.5", "--speed", row.at("speed"), "--config",
+                              cfg, "--out", out});
+    ASSERT_EQ(r.exit_status, 0) << r.output;
+    seen.insert(row.at("speed") + "/" + row.at("foot_placement.k_v") + "/" + row.at("amp"));
+    std::map<std::string, std::string> alone;
+    const std::string json = ReadFile(out + "/summary.json");
+    int compared = 0;
+    for (const auto& [k, v] : row) {
+      if (k == "wall_time_s" || k == "realtime_factor") continue;
+      const size_t at = json.find("\"" + k + "\": ");
+      if (at == std::string::npos) continue;  // a sweep column, not a summary field
+      std::string value = json.substr(at + k.size() + 4, json.find_first_of(",\n", at) - at - k.size() - 4);
+      if (value == "null" || value == "\"\"") value = "";
+      EXPECT_EQ(v, value) << "point " << row.at("point") << ": " << k;
+      ++compared;
+    }
+    EXPECT_EQ(compared, 14);  // every summary field but the two wall-clock ones
+  }
+  EXPECT_EQ(seen.size(), 8u);  // 8 different points
+}
+
+TEST(SweepCommand, AKilledSweepResumesWithoutRerunningFinishedPoints) {
+  const std::string d = Fresh("sweep_resume");
+  const std::string out = d + "/out";
+  {
+    ChildProcess sweep({Braver(), "sweep", EightPointSweep(d), "--out", out, "--jobs", "1"}, d + "/first.log", d + "/first.log");
+    for (int i = 0; i < 3000; ++i) {  // up to 60 s for 3 points to finish
+      int done = 0;
+      if (fs::exists(out + "/runs"))
+        for (const auto& e : fs::directory_iterator(out + "/runs")) done += fs::exists(e.path() / "outcome.json");
+      if (done >= 3 || sweep.Poll()) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_FALSE(sweep.Poll()) << "the sweep ended before it could be killed: " << ReadFile(d + "/first.log");
+    sweep.Kill();
+    sweep.Wait();
+  }
+  std::map<std::string, std::string> finished;  // outcome.json text of the points done before the kill
+  for (const auto& e : fs::directory_iterator(out + "/runs"))
+    if (fs::exists(e.path() / "outcome.json")) finished[e.path().string()] = ReadFile((e.path() / "outcome.json").string());
+  ASSERT_GE(finished.size(), 3u);
+  ASSERT_LT(finished.size(), 8u);
+  const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", out, "--jobs", "2"});
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("8 points (" + std::to_string(8 - finished.size()) + " run now, " +
+                                  std::to_string(finished.size()) + " already done): 8 ok"));
+  for (const auto& [dir, text] : finished) EXPECT_EQ(ReadFile(dir + "/outcome.json"), text) << dir << " ran again";
+  ExpectSameResults(ReadResults(LocalSweep()), ReadResults(out));
+  // A third time: nothing runs.
+  const auto again = RunBraver({"sweep", EightPointSweep(d), "--out", out});
+  EXPECT_THAT(again.output, HasSubstr("8 points (0 run now, 8 already done)"));
+}
+
+TEST(SweepCommand, GnuParallelGivesTheSameResults) {
+  const std::string d = Fresh("sweep_parallel");
+  const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/out", "--jobs", "2", "--backend", "parallel"});
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  ExpectSameResults(ReadResults(LocalSweep()), ReadResults(d + "/out"));
+  EXPECT_THAT(ReadFile(d + "/out/jobs.txt"), HasSubstr("sweep --exec-point '" + d + "/out/runs/"));
+  const std::string joblog = ReadFile(d + "/out/parallel.joblog");
+  EXPECT_EQ(std::count(joblog.begin(), joblog.end(), '\n'), 9);  // header + 8 jobs
+}
+
+TEST(SweepCommand, FailuresAreRecordedAndRetriedOnRequest) {
+  const std::string d = Fresh("sweep_failures");
+  std::ofstream(d + "/f.yaml") << "scenario: walk\naxes:\n  - {flag: --duration, values: [0.5, 120]}\n"
+                                  "  - {flag: --urdf, values: [\"" << d << "/missing.urdf\", \"\"]}\n";
+  // (--urdf "" is the default model.) Point 0 cannot load its model, point 1 runs, point 2 too
+  // long for the timeout.
+  const auto r = RunBraver({"sweep", d + "/f.yaml", "--out", d + "/out", "--jobs", "2", "--point-timeout", "3"});
+  EXPECT_EQ(r.exit_status, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("4 points (4 run now, 0 already done): 1 ok, 0 fell, 3 failed"));
+  EXPECT_THAT(r.output, HasSubstr("failed: point 0 (duration=0.5, urdf=" + d + "/missing.urdf): exit 2; stderr: "));
+  const std::vector<Row> rows = ReadResults(d + "/out");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("status"), "ok");
+  EXPECT_EQ(rows[0].at("status"), "failed");
+  EXPECT_THAT(rows[0].at("error"), HasSubstr("missing.urdf"));  // the tail of its stderr
+  EXPECT_THAT(rows[3].at("error"), HasSubstr("timed out after 3"));
+  const std::string ok_outcome = ReadFile(d + "/out/" + rows[1].at("run_dir") + "/outcome.json");
+  const auto again = RunBraver({"sweep", d + "/f.yaml", "--out", d + "/out", "--point-timeout", "3", "--retry-failed"});
+  EXPECT_EQ(again.exit_status, 4);
+  EXPECT_THAT(again.output, HasSubstr("4 points (3 run now, 1 already done)"));
+  EXPECT_EQ(ReadFile(d + "/out/" + rows[1].at("run_dir") + "/outcome.json"), ok_outcome);
+}
+
+TEST(SweepCommand, BadSweepsExit2NamingThePointAndFlagAndRunNothing) {
+  const std::string d = Fresh("sweep_bad");
+  std::ofstream(d + "/speed.yaml") << "scenario: walk\nflags: {--duration: 1}\naxes:\n  - {flag: --speed, values: [0, 5]}\n";
+  auto r = RunBraver({"sweep", d + "/speed.yaml", "--out", d + "/out"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("point 1 (speed=5): --speed: Value 5 not in range"));
+  EXPECT_FALSE(fs::exists(d + "/out/results.csv"));
+  EXPECT_TRUE(!fs::exists(d + "/out/runs") || fs::is_empty(d + "/out/runs"));
+  std::ofstream(d + "/flag.yaml") << "scenario: walk\naxes:\n  - {flag: --spede, values: [0]}\n";
+  r = RunBraver({"sweep", d + "/flag.yaml", "--out", d + "/out"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("point 0 (spede=0): The following arguments were not expected: 0 --spede"));
+  std::ofstream(d + "/key.yaml") << "scenario: walk\naxes:\n  - {config: trunk.nokey, values: [1]}\n";
+  r = RunBraver({"sweep", d + "/key.yaml", "--out", d + "/out"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("point 0 (trunk.nokey=1): "));
+  EXPECT_THAT(r.output, HasSubstr("unknown parameter 'nokey'"));
+  std::ofstream(d + "/scenario.yaml") << "scenario: filter-demo\n";
+  r = RunBraver({"sweep", d + "/scenario.yaml", "--out", d + "/out"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("scenario 'filter-demo' cannot be swept; valid scenarios: walk, drop, observers"));
+  std::ofstream(d + "/yaml.yaml") << "scenario: walk\naxes: [\n";
+  r = RunBraver({"sweep", d + "/yaml.yaml", "--out", d + "/out"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("not valid YAML"));
+  r = RunBraver({"sweep", d + "/speed.yaml", "--out", d + "/out", "--backend", "pbs"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_THAT(r.output, HasSubstr("--backend"));
+  EXPECT_FALSE(fs::exists(d + "/out/results.csv"));
+}
+
+TEST(SweepCommand, DryRunPrintsEveryPointAndRunsNone) {
+  const std::string d = Fresh("sweep_dry");
+  const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/out", "--dry-run"});
+  EXPECT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 8);
+  EXPECT_THAT(r.output, HasSubstr("speed=0.1, foot_placement.k_v=0.14, amp=6\t" + Braver() +
+                                  " run walk --duration 1 --disturbance force:y:step:amp=6:start=0.5 --speed 0.1 --config "));
+  EXPECT_FALSE(fs::exists(d + "/out/results.csv"));
+}
+
+TEST(SweepCommand, ObserversWithJobsGiveTheSameTable) {
+  const std::string d = Fresh("observers_jobs");
+  const std::vector<std::string> flags = {"run", "observers", "--runs", "2", "--duration", "1", "--from", "0.5", "--observers", "proposed,gm:10"};
+  auto a = flags, b = flags;
+  a.insert(a.end(), {"--out", d + "/in_process"});
+  b.insert(b.end(), {"--out", d + "/pool", "--jobs", "2"});
+  ASSERT_EQ(RunBraver(a).exit_status, 0);
+  const auto r = RunBraver(b);
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::string table = ReadFile(d + "/in_process/table.csv");
+  EXPECT_THAT(table, HasSubstr("\ngm10,"));
+  EXPECT_EQ(ReadFile(d + "/pool/table.csv"), table);
+  EXPECT_TRUE(fs::exists(d + "/pool/runs/seed2/table.csv"));
+}
+
+}  // namespace
+}  // namespace braver

@@ -1,0 +1,36 @@
+// `braver sweep --backend slurm` on a real one-node Slurm cluster started by the test: the
+// 8-point sweep in array tasks of 3 points gives the results of the local pool, and no daemon
+// is left behind.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include "tests/apps/slurm_cluster.h"
+#include "tests/apps/sweep_test_util.h"
+
+namespace braver {
+namespace {
+
+using namespace sweep_test;
+
+TEST(SweepSlurm, ArrayJobOfChunksGivesTheLocalResults) {
+  const std::string d = Fresh("sweep_slurm");
+  const auto local = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/local", "--jobs", "2"});
+  ASSERT_EQ(local.exit_status, 0) << local.output;
+  std::vector<pid_t> daemons;
+  {
+    SlurmCluster cluster;
+    ASSERT_EQ(cluster.error(), "");
+    daemons = cluster.Pids();
+    ASSERT_EQ(daemons.size(), 3u);  // munged, slurmctld, slurmd
+    const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/slurm", "--backend", "slurm", "--chunk", "3"});
+    ASSERT_EQ(r.exit_status, 0) << r.output;
+    EXPECT_THAT(r.output, testing::HasSubstr("(3 array tasks of up to 3 points)"));
+    EXPECT_THAT(ReadFile(d + "/slurm/sweep.sbatch"), testing::HasSubstr("#SBATCH --array=0-2\n"));
+    ExpectSameResults(ReadResults(d + "/local"), ReadResults(d + "/slurm"));
+  }
+  for (pid_t p : daemons) EXPECT_FALSE(SlurmCluster::Alive(p)) << "daemon " << p << " still runs";
+}
+
+}  // namespace
+}  // namespace braver
