@@ -35,10 +35,10 @@ const std::vector<Command>& Commands() {
   static const std::vector<Command> c = {
       {"demo", "run the main demo and say where its log and plots went", DemoCommand},
       {"run", "run a scenario: braver run SCENARIO --out DIR [options] (braver run --help lists them)", RunCommand},
-      {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
       {"blocks", "list the block types a diagram spec can use", BlocksCommand},
       {"model", "print the robot model at one state as JSON: braver model --random SEED|--state FILE --json", ModelCommand},
+      {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"test", "build and run the whole test suite (ctest)", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
   };
