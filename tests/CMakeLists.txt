@@ -41,12 +41,15 @@ if(BRAVER_BENCHMARKS)
       set(_lib braver_solvers)
     elseif(stem STREQUAL "bench_plant")
       set(_lib braver_plants)
+    elseif(stem STREQUAL "bench_sweeps")
+      set(_lib braver_sweeps)
     else()
       set(_lib braver_diagrams)
     endif()
     target_link_libraries(${stem} PRIVATE ${_lib} benchmark::benchmark)
     set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endforeach()
+  add_dependencies(bench_sweeps braver)  # it runs the executable
 endif()
 
 # The install and an external project using it (tests/install/install_test.cmake).

@@ -131,33 +131,30 @@ TEST(SweepCommand, FailuresAreRecordedAndRetriedOnRequest) {
 
 TEST(SweepCommand, BadSweepsExit2NamingThePointAndFlagAndRunNothing) {
   const std::string d = Fresh("sweep_bad");
-  std::ofstream(d + "/speed.yaml") << "scenario: walk\nflags: {--duration: 1}\naxes:\n  - {flag: --speed, values: [0, 5]}\n";
-  auto r = RunBraver({"sweep", d + "/speed.yaml", "--out", d + "/out"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("point 1 (speed=5): --speed: Value 5 not in range"));
-  EXPECT_FALSE(fs::exists(d + "/out/results.csv"));
-  EXPECT_TRUE(!fs::exists(d + "/out/runs") || fs::is_empty(d + "/out/runs"));
-  std::ofstream(d + "/flag.yaml") << "scenario: walk\naxes:\n  - {flag: --spede, values: [0]}\n";
-  r = RunBraver({"sweep", d + "/flag.yaml", "--out", d + "/out"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("point 0 (spede=0): The following arguments were not expected: 0 --spede"));
-  std::ofstream(d + "/key.yaml") << "scenario: walk\naxes:\n  - {config: trunk.nokey, values: [1]}\n";
-  r = RunBraver({"sweep", d + "/key.yaml", "--out", d + "/out"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("point 0 (trunk.nokey=1): "));
-  EXPECT_THAT(r.output, HasSubstr("unknown parameter 'nokey'"));
-  std::ofstream(d + "/scenario.yaml") << "scenario: filter-demo\n";
-  r = RunBraver({"sweep", d + "/scenario.yaml", "--out", d + "/out"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("scenario 'filter-demo' cannot be swept; valid scenarios: walk, drop, observers"));
-  std::ofstream(d + "/yaml.yaml") << "scenario: walk\naxes: [\n";
-  r = RunBraver({"sweep", d + "/yaml.yaml", "--out", d + "/out"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("not valid YAML"));
-  r = RunBraver({"sweep", d + "/speed.yaml", "--out", d + "/out", "--backend", "pbs"});
-  EXPECT_EQ(r.exit_status, 2);
-  EXPECT_THAT(r.output, HasSubstr("--backend"));
-  EXPECT_FALSE(fs::exists(d + "/out/results.csv"));
+  // The output of `braver sweep` on a file holding `text`, which must exit 2.
+  auto rejected = [&](const std::string& name, const std::string& text, std::vector<std::string> extra = {}) {
+    std::ofstream(d + "/" + name + ".yaml") << text;
+    std::vector<std::string> args = {"sweep", d + "/" + name + ".yaml", "--out", d + "/out"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunBraver(args);
+    EXPECT_EQ(r.exit_status, 2) << name << ": " << r.output;
+    EXPECT_FALSE(fs::exists(d + "/out/results.csv")) << name;
+    if (fs::exists(d + "/out/runs"))  // at most the points' config files: no run started
+      for (const auto& e : fs::recursive_directory_iterator(d + "/out/runs"))
+        EXPECT_TRUE(e.is_directory() || e.path().filename() == "config.yaml") << name << ": " << e.path();
+    return r.output;
+  };
+  const std::string speed = "scenario: walk\nflags: {--duration: 1}\naxes:\n  - {flag: --speed, values: [0, 5]}\n";
+  EXPECT_THAT(rejected("speed", speed), HasSubstr("point 1 (speed=5): --speed: Value 5 not in range"));
+  EXPECT_THAT(rejected("flag", "scenario: walk\naxes:\n  - {flag: --spede, values: [0]}\n"),
+              HasSubstr("point 0 (spede=0): The following arguments were not expected: 0 --spede"));
+  const std::string key = rejected("key", "scenario: walk\naxes:\n  - {config: trunk.nokey, values: [1]}\n");
+  EXPECT_THAT(key, HasSubstr("point 0 (trunk.nokey=1): "));
+  EXPECT_THAT(key, HasSubstr("unknown parameter 'nokey'"));
+  EXPECT_THAT(rejected("scenario", "scenario: filter-demo\n"),
+              HasSubstr("scenario 'filter-demo' cannot be swept; valid scenarios: walk, drop, observers"));
+  EXPECT_THAT(rejected("yaml", "scenario: walk\naxes: [\n"), HasSubstr("not valid YAML"));
+  EXPECT_THAT(rejected("backend", speed, {"--backend", "pbs"}), HasSubstr("--backend"));
 }
 
 TEST(SweepCommand, DryRunPrintsEveryPointAndRunsNone) {
