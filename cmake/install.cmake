@@ -14,7 +14,8 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/diagrams/specs/ DESTINATION ${CMAKE_INSTAL
 if(EXISTS ${CMAKE_SOURCE_DIR}/diagrams/sweeps)
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/diagrams/sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/diagrams/sweeps)
 endif()
-install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/plot_log.py DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/scripts)
+install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/plot_log.py ${CMAKE_SOURCE_DIR}/scripts/plot_push_map.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/scripts)
 
 install(EXPORT braverTargets NAMESPACE braver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/braver)
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/braverConfig.cmake.in
