@@ -25,6 +25,7 @@ braver_add_tests(sweeps braver_sweeps)
 # The sweep tests run the braver executable; the Slurm one starts daemons (a timeout stops it).
 add_dependencies(apps_sweep_command_test braver)
 add_dependencies(apps_sweep_slurm_test braver)
+add_dependencies(apps_push_map_command_test braver)
 set_tests_properties(apps_sweep_slurm_test PROPERTIES TIMEOUT 180)
 set_tests_properties(apps_sweep_command_test PROPERTIES TIMEOUT 300)
 
