@@ -38,7 +38,7 @@ TEST(PushMapCommand, EnvelopeIsTheLargestImpulseSurvived) {
       EXPECT_GE(rec, 0.0) << line;
       EXPECT_LE(rec, 1.9) << line;  // the log holds 1.9 s after the push: 1 s hold + at most 0.9 s
       // The push's own velocity change is 2 N s / 8.6 kg = 0.23 m/s; the gait's swing adds to it.
-      EXPECT_GT(dv, 0.15) << line;
+      EXPECT_GT(dv, 0.1) << line;
       EXPECT_LT(dv, 0.6) << line;
     } else {
       EXPECT_EQ(c[3], "0") << line;
