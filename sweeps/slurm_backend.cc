@@ -45,6 +45,15 @@ std::string SlurmBackend::Script(int n) const {
 void SlurmBackend::Run(const std::vector<PointJob>& jobs, const OnPointDone& on_done) {
   if (jobs.empty()) return;
   std::filesystem::create_directories(dir_ + "/slurm");
+  // An earlier submission of this sweep that is still in the queue would run the same points.
+  const std::string id_file = dir_ + "/slurm/job_id";
+  std::string earlier;
+  if (std::ifstream f(id_file); f >> earlier) {
+    const ChildProcess::Captured q = ChildProcess::Capture({"squeue", "-h", "-j", earlier, "-o", "%i"});
+    if (q.exit_status == 0 && q.output.find_first_not_of(" \n") != std::string::npos)
+      throw InputError("Slurm job " + earlier + " of an earlier run of this sweep is still queued or running; wait for it "
+                       "to end or `scancel " + earlier + "`, then run the sweep again");
+  }
   {
     std::ofstream p(dir_ + "/slurm/points.txt");
     for (const auto& j : jobs) {
@@ -60,6 +69,7 @@ void SlurmBackend::Run(const std::vector<PointJob>& jobs, const OnPointDone& on_
                      "): " + sub.output + "check that Slurm's clients are installed and reach a controller (SLURM_CONF)");
   }
   const std::string job_id = sub.output.substr(0, sub.output.find_first_of(";\n"));
+  std::ofstream(id_file) << job_id << "\n";
   std::cerr << "braver sweep: submitted Slurm job " << job_id << " (" << (jobs.size() + o_.chunk - 1) / o_.chunk
             << " array tasks of up to " << o_.chunk << " points)\n";
   OutcomeWatcher watch(jobs, on_done);

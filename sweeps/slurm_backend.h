@@ -7,6 +7,8 @@
 // polling the points' outcome files (accounting may be off: sacct is not used) and, every few
 // seconds, `squeue -j JOBID`: once the job has left the queue, points without an outcome are
 // recorded as failed with the path of their task's log (<sweep dir>/slurm/task_<job>_<task>.out).
+// The job id is kept in <sweep dir>/slurm/job_id: while that job is still in the queue, running
+// the sweep again is an InputError (it would run the same points twice).
 // The daemons and clients find the cluster through the usual Slurm configuration (SLURM_CONF).
 #include <string>
 #include <vector>

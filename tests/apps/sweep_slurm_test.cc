@@ -28,6 +28,17 @@ TEST(SweepSlurm, ArrayJobOfChunksGivesTheLocalResults) {
     EXPECT_THAT(r.output, testing::HasSubstr("(3 array tasks of up to 3 points)"));
     EXPECT_THAT(ReadFile(d + "/slurm/sweep.sbatch"), testing::HasSubstr("#SBATCH --array=0-2\n"));
     ExpectSameResults(ReadResults(d + "/local"), ReadResults(d + "/slurm"));
+    // While an earlier submission of a sweep is still queued, running it again is refused.
+    std::ofstream(d + "/sleep.sbatch") << "#!/bin/bash\nsleep 60\n";
+    const auto sub = ChildProcess::Capture({"sbatch", "--parsable", "--output=/dev/null", d + "/sleep.sbatch"});
+    ASSERT_EQ(sub.exit_status, 0) << sub.output;
+    const std::string job = sub.output.substr(0, sub.output.find_first_of(";\n"));
+    std::filesystem::create_directories(d + "/busy/slurm");
+    std::ofstream(d + "/busy/slurm/job_id") << job << "\n";
+    const auto busy = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/busy", "--backend", "slurm"});
+    ChildProcess::Capture({"scancel", job});
+    EXPECT_EQ(busy.exit_status, 2);
+    EXPECT_THAT(busy.output, testing::HasSubstr("Slurm job " + job + " of an earlier run of this sweep is still queued or running"));
   }
   for (pid_t p : daemons) EXPECT_FALSE(SlurmCluster::Alive(p)) << "daemon " << p << " still runs";
 }
