@@ -1,5 +1,6 @@
 #include "apps/app.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -10,6 +11,7 @@
 #include "apps/model_command.h"
 #include "apps/reproduce_command.h"
 #include "apps/run_command.h"
+#include "apps/sweep_command.h"
 #include "apps/version.h"
 #include "apps/walk_scenario.h"
 #include "diagrams/block_library.h"
@@ -38,6 +40,7 @@ const std::vector<Command>& Commands() {
       {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
       {"blocks", "list the block types a diagram spec can use", BlocksCommand},
       {"model", "print the robot model at one state as JSON: braver model --random SEED|--state FILE --json", ModelCommand},
+      {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"reproduce", "the paper reproduced: every experiment, then DIR/report.html and report.md (braver reproduce --help)", ReproduceCommand},
       {"reproduce-part", "one part of reproduce (run by its pool)", ReproducePartCommand},
       {"test", "build and run the whole test suite (ctest)", ScriptOnly},
@@ -55,8 +58,8 @@ std::string CommandNames() {
 void PrintHelp(std::ostream& o) {
   o << "braver: the disturbance estimator and whole-body controller of the BRAVER biped paper, in simulation\n\n"
        "usage: ./braver COMMAND [options]   (./braver COMMAND --help for its options)\n\ncommands:\n";
-  for (const auto& c : Commands()) o << "  " << c.name << std::string(10 - std::string(c.name).size(), ' ') << c.summary << "\n";
-  o << "\n  --version  print the version, the commit and the data folder\n";
+  for (const auto& c : Commands()) o << "  " << c.name << std::string(std::max<size_t>(1, 16 - std::min<size_t>(16, std::string(c.name).size())), ' ') << c.summary << "\n";
+  o << "\n  --version       print the version, the commit and the data folder\n";
   o << "\nexit status: 0 done, 1 internal error, 2 bad arguments or input, 3 the robot fell\n";
 }
 

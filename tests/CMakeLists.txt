@@ -21,6 +21,13 @@ braver_add_tests(controllers braver_controllers)
 braver_add_tests(estimators braver_estimators)
 braver_add_tests(diagrams braver_diagrams)
 braver_add_tests(apps braver_app_lib)
+braver_add_tests(sweeps braver_sweeps)
+# The sweep tests run the braver executable; the Slurm one starts daemons (a timeout stops it).
+add_dependencies(apps_sweep_command_test braver)
+add_dependencies(apps_sweep_slurm_test braver)
+add_dependencies(apps_push_map_command_test braver)
+set_tests_properties(apps_sweep_slurm_test PROPERTIES TIMEOUT 180)
+set_tests_properties(apps_sweep_command_test PROPERTIES TIMEOUT 300)
 
 if(BRAVER_BENCHMARKS)
   # tests/bench/bench_<name>.cc -> build/tests/bench/bench_<name>, run by `./braver bench <name>`.
@@ -35,12 +42,15 @@ if(BRAVER_BENCHMARKS)
       set(_lib braver_solvers)
     elseif(stem STREQUAL "bench_plant")
       set(_lib braver_plants)
+    elseif(stem STREQUAL "bench_sweeps")
+      set(_lib braver_sweeps)
     else()
       set(_lib braver_diagrams)
     endif()
     target_link_libraries(${stem} PRIVATE ${_lib} benchmark::benchmark)
     set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endforeach()
+  add_dependencies(bench_sweeps braver)  # it runs the executable
 endif()
 
 # The install and an external project using it (tests/install/install_test.cmake).
