@@ -1,8 +1,5 @@
 #include "apps/reproduce_command.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -10,7 +7,6 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <thread>
 
 #include "apps/cli.h"
@@ -19,10 +15,10 @@
 #include "reports/paper_sections.h"
 #include "reports/report_writer.h"
 #include "reports/reproduce_parts.h"
+#include "sweeps/local_pool.h"
+#include "sweeps/progress.h"
 #include "systems/framework/data_path.h"
 #include "systems/framework/input_error.h"
-
-extern char** environ;
 
 namespace braver {
 namespace {
@@ -40,55 +36,30 @@ std::string SelfExe() {
   return buf;
 }
 
-struct Running {
-  std::string part;
-  Clock::time_point start;
-};
-
-// Runs `braver reproduce-part NAME --out runs/NAME [...]` for every part, `jobs` at a time;
-// stdout and stderr of each go to runs/NAME/part.log. Returns the names of the failed parts.
+// Runs `braver reproduce-part NAME --out runs/NAME [...]` for every part through the sweep's
+// local pool, `jobs` at a time, with the sweep's progress line on stderr; each part's stdout and
+// stderr stay in runs/NAME/. Returns the failed parts with the end of their stderr.
 std::vector<std::string> RunParts(const std::vector<std::string>& parts, const std::string& runs, int jobs, bool quick,
                                   const std::string& extra) {
   const std::string exe = SelfExe();
-  std::map<pid_t, Running> running;
-  std::vector<std::string> failed;
-  size_t next = 0, done = 0;
-  const auto t0 = Clock::now();
-  while (next < parts.size() || !running.empty()) {
-    while (next < parts.size() && static_cast<int>(running.size()) < jobs) {
-      const std::string& part = parts[next++];
-      const std::string dir = runs + "/" + part;
-      PrepareOutputFolder(dir);
-      std::vector<std::string> argv = {exe, "reproduce-part", part, "--out", dir};
-      if (quick) argv.push_back("--quick");
-      if (!extra.empty()) argv.insert(argv.end(), {"--extra-observers", extra});
-      std::vector<char*> cargv;
-      for (auto& a : argv) cargv.push_back(a.data());
-      cargv.push_back(nullptr);
-      posix_spawn_file_actions_t fa;
-      posix_spawn_file_actions_init(&fa);
-      const std::string log = dir + "/part.log";
-      posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      posix_spawn_file_actions_adddup2(&fa, 1, 2);
-      pid_t pid = 0;
-      const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, cargv.data(), environ);
-      posix_spawn_file_actions_destroy(&fa);
-      if (rc != 0) throw std::runtime_error("cannot start " + exe + " for part " + part);
-      running[pid] = {part, Clock::now()};
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) break;
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const double secs = std::chrono::duration<double>(Clock::now() - it->second.start).count();
-    const bool ok = WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3);
-    ++done;
-    std::fprintf(stderr, "reproduce: %zu/%zu %-12s %s in %.1f s (%.0f s so far)\n", done, parts.size(), it->second.part.c_str(),
-                 ok ? "done" : "FAILED", secs, std::chrono::duration<double>(Clock::now() - t0).count());
-    if (!ok) failed.push_back(it->second.part);
-    running.erase(it);
+  std::vector<PointJob> pool_jobs;
+  for (const auto& part : parts) {
+    PointJob j;
+    j.id = j.key = part;
+    j.run_dir = runs + "/" + part;
+    PrepareOutputFolder(j.run_dir);
+    j.argv = {exe, "reproduce-part", part, "--out", j.run_dir};
+    if (quick) j.argv.push_back("--quick");
+    if (!extra.empty()) j.argv.insert(j.argv.end(), {"--extra-observers", extra});
+    pool_jobs.push_back(j);
   }
+  std::vector<std::string> failed;
+  Progress progress(std::cerr, ::isatty(2) != 0, static_cast<int>(pool_jobs.size()));
+  LocalPool(jobs, /*timeout_s=*/0.0).Run(pool_jobs, [&](const PointJob& j, const PointOutcome& o) {
+    progress.Add(o);
+    if (o.status() == PointOutcome::Status::kFailed) failed.push_back(j.id + " (" + o.Describe() + "): " + o.stderr_tail);
+  });
+  progress.Finish();
   return failed;
 }
 
@@ -156,9 +127,8 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   const auto t0 = Clock::now();
   const std::vector<std::string> failed = RunParts(ReproducePartNames(), runs, jobs, quick, extra);
   if (!failed.empty()) {
-    std::cerr << "braver reproduce: parts failed:";
-    for (const auto& f : failed) std::cerr << " " << f << " (" << runs << "/" << f << "/part.log)";
-    std::cerr << "\n";
+    std::cerr << "braver reproduce: parts failed (their output: " << runs << "/<part>/stderr.txt):\n";
+    for (const auto& f : failed) std::cerr << "  " << f << "\n";
     return 1;
   }
   const std::string figures = out + "/figures";

@@ -1,1 +1,1 @@
-braver_library(braver_reports braver_diagrams)
+braver_library(braver_reports braver_diagrams braver_sweeps)

@@ -6,23 +6,10 @@
 #include <cstdio>
 #include <fstream>
 
+#include "sweeps/point_outcome.h"  // JsonString
 #include "systems/framework/input_error.h"
 
 namespace braver {
-namespace {
-
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += ' ';
-    else o += c;
-  }
-  return o + "\"";
-}
-
-}  // namespace
 
 double Metrics::Get(const std::string& key) const {
   auto it = numbers_.find(key);

@@ -35,7 +35,7 @@ TEST(Reproduce, QuickRunWritesEverySectionWithNumbersAndComputedVerdicts) {
   const std::string stdout_text = testing::internal::GetCapturedStdout();
   const std::string progress = testing::internal::GetCapturedStderr();
   ASSERT_EQ(rc, 0) << progress;
-  EXPECT_THAT(progress, testing::HasSubstr("8/8"));
+  EXPECT_THAT(progress, testing::HasSubstr("8/8"));  // the sweep pool's progress line
   const std::string md = Read(out + "/report.md"), html = Read(out + "/report.html");
   for (const char* title : {"Fig. 5", "Fig. 6", "Table I", "Fig. 8", "Fig. 10", "Fig. 12"}) {
     EXPECT_THAT(md, testing::HasSubstr(title));
