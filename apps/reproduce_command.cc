@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -39,6 +40,17 @@ std::string SelfExe() {
 // Runs `braver reproduce-part NAME --out runs/NAME [...]` for every part through the sweep's
 // local pool, `jobs` at a time, with the sweep's progress line on stderr; each part's stdout and
 // stderr stay in runs/NAME/. Returns the failed parts with the end of their stderr.
+std::vector<std::string> RunJobs(const std::vector<PointJob>& pool_jobs, int jobs) {
+  std::vector<std::string> failed;
+  Progress progress(std::cerr, ::isatty(2) != 0, static_cast<int>(pool_jobs.size()));
+  LocalPool(jobs, /*timeout_s=*/0.0).Run(pool_jobs, [&](const PointJob& j, const PointOutcome& o) {
+    progress.Add(o);
+    if (o.status() == PointOutcome::Status::kFailed) failed.push_back(j.id + " (" + o.Describe() + "): " + o.stderr_tail);
+  });
+  progress.Finish();
+  return failed;
+}
+
 std::vector<std::string> RunParts(const std::vector<std::string>& parts, const std::string& runs, int jobs, bool quick,
                                   const std::string& extra) {
   const std::string exe = SelfExe();
@@ -53,14 +65,23 @@ std::vector<std::string> RunParts(const std::vector<std::string>& parts, const s
     if (!extra.empty()) j.argv.insert(j.argv.end(), {"--extra-observers", extra});
     pool_jobs.push_back(j);
   }
-  std::vector<std::string> failed;
-  Progress progress(std::cerr, ::isatty(2) != 0, static_cast<int>(pool_jobs.size()));
-  LocalPool(jobs, /*timeout_s=*/0.0).Run(pool_jobs, [&](const PointJob& j, const PointOutcome& o) {
-    progress.Add(o);
-    if (o.status() == PointOutcome::Status::kFailed) failed.push_back(j.id + " (" + o.Describe() + "): " + o.stderr_tail);
-  });
-  progress.Finish();
-  return failed;
+  return RunJobs(pool_jobs, jobs);
+}
+
+// The coarse push-recovery map (at most 64 walks; quick: 4) as one `braver sweep push-map` job,
+// whose own pool runs its points `jobs` at a time.
+std::vector<std::string> RunPushMap(const std::string& dir, int jobs, bool quick) {
+  PointJob j;
+  j.id = j.key = "push-map";
+  j.run_dir = dir;
+  PrepareOutputFolder(dir);
+  j.argv = {SelfExe(), "sweep", "push-map", "--out", dir, "--jobs", std::to_string(jobs)};
+  const std::vector<std::string> grid =
+      quick ? std::vector<std::string>{"--directions", "2", "--impulses", "3,8", "--phases", "1", "--after", "1.5"}
+            : std::vector<std::string>{"--directions", "4", "--impulses", "4,6,8,10", "--phases", "4", "--after", "2"};
+  j.argv.insert(j.argv.end(), grid.begin(), grid.end());
+  std::cerr << "reproduce: the push-recovery map\n";
+  return RunJobs({j}, 1);
 }
 
 std::string Machine() {
@@ -117,15 +138,23 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   app.add_option("--jobs", jobs, "parts run at once (default: the number of cores)")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--quick", quick, "shorter runs and fewer seeds: checks the whole pipeline in seconds (not the results)");
   app.add_option("--extra-observers", extra, "observers beyond the paper's to run beside them in every estimator comparison");
+  std::string push_map;
+  app.add_option("--push-map", push_map, "a push map computed before by `braver sweep push-map --out DIR` to embed instead of the "
+                 "coarse one (at most 64 walks) this command computes");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   for (const auto& e : SplitList(extra)) {
     if (e == "proposed" || e.rfind("gm", 0) == 0) throw InputError("--extra-observers: '" + e + "' is one of the paper's own observers");
   }
   const PaperResults paper = LoadPaperResults();  // before the runs: a bad file fails now
+  if (!push_map.empty() && !std::filesystem::exists(push_map + "/envelope.csv"))
+    throw InputError("--push-map '" + push_map + "' holds no envelope.csv: make it with braver sweep push-map --out " + push_map);
   PrepareOutputFolder(out);
   const std::string runs = out + "/runs";
   const auto t0 = Clock::now();
-  const std::vector<std::string> failed = RunParts(ReproducePartNames(), runs, jobs, quick, extra);
+  std::vector<std::string> failed = RunParts(ReproducePartNames(), runs, jobs, quick, extra);
+  const std::string push_map_dir = push_map.empty() ? runs + "/push-map" : push_map;
+  if (push_map.empty())
+    for (const auto& f : RunPushMap(push_map_dir, jobs, quick)) failed.push_back(f);
   if (!failed.empty()) {
     std::cerr << "braver reproduce: parts failed (their output: " << runs << "/<part>/stderr.txt):\n";
     for (const auto& f : failed) std::cerr << "  " << f << "\n";
@@ -135,7 +164,11 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   PrepareOutputFolder(figures);
   const std::string cmd = "/usr/bin/python3 '" + DataPath("scripts/report_figures.py") + "' '" + runs + "' '" + figures + "'";
   if (std::system(cmd.c_str()) != 0) std::cerr << "braver reproduce: some plots could not be drawn (needs /usr/bin/python3 with matplotlib)\n";
-  const std::vector<Section> sections = BuildPaperSections(runs, paper);
+  std::vector<Section> sections = BuildPaperSections(runs, paper);
+  sections.push_back(PushMapSection(push_map_dir, push_map.empty() ? "runs/push-map" : push_map, paper));
+  std::error_code ec;
+  std::filesystem::copy_file(push_map_dir + "/envelope.png", figures + "/envelope.png",
+                             std::filesystem::copy_options::overwrite_existing, ec);
   ReportHeader h;
   h.commit = Commit();
   h.date = UtcNow();

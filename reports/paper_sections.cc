@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -298,6 +300,54 @@ Section PushSection(const Metrics& m, const PaperResults& paper) {
                         " rad only: here it acts at the torso's CoM (no moment about it), so the pitch moves only "
                         "through the legs' reaction, while the speed change (" + Fmt("%.2f", dv) +
                         " m/s) is as large as the paper's.");
+  return s;
+}
+
+Section PushMapSection(const std::string& dir, const std::string& relative_dir, const PaperResults& paper) {
+  constexpr double kMassKg = 8.6;  // BRAVER's published mass (braver.md)
+  Section s;
+  s.id = "pushmap";
+  s.title = "Beyond the paper: the push-recovery envelope (0.1 s pushes at every direction and gait phase)";
+  s.paper_claim = "a forward push that changes the speed by more than 0.8 m/s is recovered from (Fig. 12)";
+  s.figure = "envelope.png";
+  s.runs = {relative_dir};
+  std::ifstream csv(dir + "/envelope.csv");
+  if (!csv) throw InputError("push map '" + dir + "/envelope.csv' cannot be read: run braver sweep push-map --out " + dir);
+  std::string line;
+  std::getline(csv, line);  // direction_deg,phase,max_impulse_survived_ns,max_impulse_recovered_ns
+  double forward_min = 1e300, forward_recovered_min = 1e300, all_min = 1e300;
+  int phases = 0, directions = 0;
+  std::string last_direction;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string d, ph, surv, rec;
+    if (!std::getline(ss, d, ',') || !std::getline(ss, ph, ',') || !std::getline(ss, surv, ',') || !std::getline(ss, rec, ','))
+      throw InputError("push map '" + dir + "/envelope.csv': malformed line '" + line + "'");
+    const double survived = std::atof(surv.c_str());
+    if (d != last_direction) ++directions, last_direction = d;
+    if (std::atof(d.c_str()) == 0.0) {
+      forward_min = std::min(forward_min, survived);
+      forward_recovered_min = std::min(forward_recovered_min, std::atof(rec.c_str()));
+      ++phases;
+    }
+    all_min = std::min(all_min, survived);
+  }
+  if (phases == 0) throw InputError("push map '" + dir + "/envelope.csv' has no forward (0 deg) row");
+  const double needed = kMassKg * paper.fig12_speed_change_min_m_s;
+  s.rows.push_back({"forward pushes of the paper's size are recovered from at every gait phase",
+                    "> " + Fmt("%.1f", paper.fig12_speed_change_min_m_s) + " m/s x " + Fmt("%.1f", kMassKg) + " kg = " +
+                        Fmt("%.1f", needed) + " N s, recovered",
+                    "largest forward impulse recovered from at every one of " + std::to_string(phases) + " phases: " +
+                        Fmt("%.1f", forward_recovered_min) + " N s (survived: " + Fmt("%.1f", forward_min) + " N s)",
+                    forward_recovered_min >= needed ? Verdict::kHolds : Verdict::kDoesNotHold});
+  std::ifstream md(dir + "/envelope.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  const std::string t = text.str();
+  const size_t table = t.find("\n|");
+  if (table != std::string::npos) s.table_md = t.substr(table + 1);
+  s.reasons.push_back("Over all " + std::to_string(directions) + " directions the smallest impulse a phase still survives is " +
+                      Fmt("%.1f", all_min) + " N s (the map's resolution is its impulse list).");
   return s;
 }
 

@@ -31,6 +31,12 @@ Section DragSection(const Metrics& m, const PaperResults& paper);
 Section BoxSection(const Metrics& m, const PaperResults& paper);
 Section PushSection(const Metrics& m, const PaperResults& paper);
 
+// Beyond the paper: the push-recovery envelope of `braver sweep push-map` (its folder holds
+// envelope.csv, envelope.md, envelope.png). Holds when forward pushes (direction 0) of the paper's
+// size, m * 0.8 m/s with m = 8.6 kg, are survived at every gait phase. InputError naming the
+// file when it is missing or malformed.
+Section PushMapSection(const std::string& push_map_dir, const std::string& relative_dir, const PaperResults& paper);
+
 // Every section from the parts' metrics.json under `runs_dir` (runs_dir/<part>/metrics.json).
 std::vector<Section> BuildPaperSections(const std::string& runs_dir, const PaperResults& paper);
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "reports/paper_sections.h"
+#include "systems/framework/input_error.h"
 
 namespace braver {
 namespace {
@@ -35,9 +36,12 @@ TEST(Reproduce, QuickRunWritesEverySectionWithNumbersAndComputedVerdicts) {
   const std::string stdout_text = testing::internal::GetCapturedStdout();
   const std::string progress = testing::internal::GetCapturedStderr();
   ASSERT_EQ(rc, 0) << progress;
-  EXPECT_THAT(progress, testing::HasSubstr("8/8"));  // the sweep pool's progress line
+  EXPECT_THAT(progress, testing::HasSubstr("8/8"));
+  // The quick push map: 2 directions x 2 impulses x 1 phase, each walk a point of the sweep.
+  EXPECT_THAT(Read(out + "/runs/push-map/stderr.txt"), testing::HasSubstr("4/4"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/runs/push-map/envelope.csv"));  // the sweep pool's progress line
   const std::string md = Read(out + "/report.md"), html = Read(out + "/report.html");
-  for (const char* title : {"Fig. 5", "Fig. 6", "Table I", "Fig. 8", "Fig. 10", "Fig. 12"}) {
+  for (const char* title : {"Fig. 5", "Fig. 6", "Table I", "Fig. 8", "Fig. 10", "Fig. 12", "push-recovery envelope"}) {
     EXPECT_THAT(md, testing::HasSubstr(title));
     EXPECT_THAT(html, testing::HasSubstr(title));
   }
@@ -45,15 +49,20 @@ TEST(Reproduce, QuickRunWritesEverySectionWithNumbersAndComputedVerdicts) {
   // Every summary row names a number of ours and one of the three verdicts.
   std::istringstream rows(md.substr(md.find("## Summary"), md.find("\n## ", md.find("## Summary") + 1) - md.find("## Summary")));
   int n = 0;
-  const std::regex row(R"(^\| (fig5|fig6|table1|fig8|fig10|fig12) \|.*\| [^|]*[0-9][^|]* \| (holds|holds in ordering only|does not hold) \|$)");
+  const std::regex row(R"(^\| (fig5|fig6|table1|fig8|fig10|fig12|pushmap) \|.*\| [^|]*[0-9][^|]* \| (holds|holds in ordering only|does not hold) \|$)");
   for (std::string line; std::getline(rows, line);)
-    if (line.rfind("| fig", 0) == 0 || line.rfind("| table", 0) == 0) {
+    if (line.rfind("| fig", 0) == 0 || line.rfind("| table", 0) == 0 || line.rfind("| pushmap", 0) == 0) {
       ++n;
       EXPECT_TRUE(std::regex_match(line, row)) << line;
     }
-  EXPECT_GE(n, 13);
+  EXPECT_GE(n, 14);
+  // A --push-map folder without an envelope is refused before anything runs.
+  testing::internal::CaptureStderr();
+  EXPECT_THROW(ReproduceCommand({"--quick", "--out", out + "/again", "--push-map", out}), InputError);
+  testing::internal::GetCapturedStderr();
   // The verdicts are those the rules give for the measured numbers, read back from the parts.
-  const auto sections = BuildPaperSections(out + "/runs", LoadPaperResults());
+  auto sections = BuildPaperSections(out + "/runs", LoadPaperResults());
+  sections.push_back(PushMapSection(out + "/runs/push-map", "runs/push-map", LoadPaperResults()));
   for (const auto& s : sections)
     for (const auto& r : s.rows) EXPECT_THAT(md, testing::HasSubstr("| " + r.ours + " | " + ToString(r.verdict) + " |"));
 }

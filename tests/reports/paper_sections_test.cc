@@ -5,6 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -124,6 +127,26 @@ TEST(PaperSections, PushRowsFollowThePapersThresholds) {
   EXPECT_EQ(PushSection(Push(0.9, 0.1, 1.5), Paper()).rows[1].verdict, Verdict::kDoesNotHold);
   EXPECT_EQ(PushSection(Push(0.9, 0.25, 2.4), Paper()).rows[2].verdict, Verdict::kDoesNotHold);
   EXPECT_EQ(PushSection(Push(0.9, 0.25, -1.0), Paper()).rows[2].verdict, Verdict::kDoesNotHold);
+}
+
+std::string PushMap(const std::string& name, const std::vector<std::string>& rows) {
+  const std::string dir = testing::TempDir() + "/" + name;
+  std::filesystem::create_directories(dir);
+  std::ofstream csv(dir + "/envelope.csv");
+  csv << "direction_deg,phase,max_impulse_survived_ns,max_impulse_recovered_ns\n";
+  for (const auto& r : rows) csv << r << "\n";
+  std::ofstream(dir + "/envelope.md") << "Envelope\n\n| direction (deg) | phase 0 | min |\n|---|---|---|\n| 0 | 8 (8) | 8 |\n";
+  return dir;
+}
+
+TEST(PaperSections, PushMapHoldsWhenEveryPhaseRecoversFromThePapersImpulse) {
+  // m 0.8 m/s = 6.88 N s: 8 N s recovered at both phases holds; 6 N s at one phase does not.
+  const Section ok = PushMapSection(PushMap("pm_ok", {"0,0,8,8", "0,0.5,10,8", "90,0,4,4"}), "runs/pm", Paper());
+  EXPECT_EQ(ok.verdict(), Verdict::kHolds);
+  EXPECT_THAT(ok.rows[0].ours, testing::HasSubstr("2 phases: 8.0 N s"));
+  EXPECT_THAT(ok.table_md, testing::StartsWith("| direction (deg)"));
+  EXPECT_EQ(PushMapSection(PushMap("pm_low", {"0,0,8,8", "0,0.5,10,6"}), "runs/pm", Paper()).verdict(), Verdict::kDoesNotHold);
+  EXPECT_THROW(PushMapSection(testing::TempDir() + "/nonexistent", "x", Paper()), InputError);
 }
 
 }  // namespace
