@@ -59,7 +59,7 @@ int LoadExperiment(const std::vector<std::string>& args, const std::string& name
   }
   md << "\n(off: the estimate columns are the proposed estimator's, logged but not fed back.)\n";
   std::ofstream(out + "/table.md") << md.str();
-  std::cout << md.str() << "\nwrote " << out << "/table.md and " << out << "/{off,gm...,proposed}/log.csv\n";
+  std::cout << md.str() << "\nwrote " << out << "/table.md and " << out << "/{off,gm...,proposed,lowlag}/log.csv\n";
   return fell ? 3 : 0;
 }
 
@@ -68,14 +68,14 @@ int LoadExperiment(const std::vector<std::string>& args, const std::string& name
 int DragScenario(const std::vector<std::string>& args) {
   return LoadExperiment(args, "drag",
                         "Dragging a load (paper Sec. V-A, Fig. 8): a cart on a rope behind the torso, compensation off, by the GM "
-                        "observer and by the proposed estimator.",
+                        "observer, by the proposed estimator and by the low-lag one.",
                         "cart", 0.1, 20.0);
 }
 
 int BoxScenario(const std::vector<std::string>& args) {
   return LoadExperiment(args, "box",
                         "A box on the head (paper Sec. V-B, Fig. 10): a 2 kg box on the torso from 5 s for 10 s, compensation "
-                        "off, by the GM observer and by the proposed estimator.",
+                        "off, by the GM observer, by the proposed estimator and by the low-lag one.",
                         "box", 0.05, 20.0);
 }
 

@@ -91,7 +91,7 @@ int ObserversScenario(const std::vector<std::string>& args) {
                "noise (eq. 32), every observer side by side; MSE and its variance over the runs (eq. 33).",
                "run observers");
   ObserverComparisonOptions o;
-  std::string out = "out/observers", observers = "proposed,gm:200,gm:100,gm:50,gm:15,gm:5";
+  std::string out = "out/observers", observers = "proposed,lowlag,gm:200,gm:100,gm:50,gm:15,gm:5";
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--runs", o.runs, "number of runs (seeds first-seed, first-seed + 1, ...)")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--disturbance", o.disturbance, "the disturbance (one spec; its kind and axis choose the channel compared)")->capture_default_str();

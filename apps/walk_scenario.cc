@@ -83,15 +83,15 @@ int WalkScenario(const std::vector<std::string>& args) {
   bool validate = false;
   app.add_flag("--validate", validate, "check every flag and value (and the --config file) and exit 0 without running");
   std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
-  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | gm")
-      ->capture_default_str()->check(CLI::IsMember({"proposed", "gm"}));
+  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | lowlag | gm")
+      ->capture_default_str()->check(CLI::IsMember({"proposed", "lowlag", "gm"}));
   app.add_option("--gm-cutoff", o.gm_cutoff_hz, "cut-off of the GM observer chosen by --estimator gm, Hz")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--maf", maf, "the moving-average filter (eq. 18) of the proposed estimator: on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   app.add_option("--compensation", compensation, "feed the estimate to the trunk planner (eq. 21): on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   std::string observer_state = "estimated";
   app.add_option("--observer-state", observer_state, "the state the disturbance observers' model is evaluated at: estimated (IMU + leg odometry, proprioceptive) | controller (whatever --state gives)")->capture_default_str()->check(CLI::IsMember({"estimated", "controller"}));
   app.add_option("--state", state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
-  app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
+  app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,lowlag,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
   app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
   app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
   if (int rc = Parse(app, args); rc >= 0) return rc;

@@ -19,15 +19,15 @@ std::vector<CompensationVariant> CompareCompensation(const CompensationCompariso
   std::ostringstream gm;
   gm << "gm:" << o.gm_cutoff_hz;
   std::vector<CompensationVariant> out;
-  for (int v = 0; v < 3; ++v) {
+  for (int v = 0; v < 4; ++v) {
     WalkOptions w = o.walk;
-    w.observers = {"proposed", gm.str()};
+    w.observers = {"proposed", gm.str(), "lowlag"};
     w.gm_cutoff_hz = o.gm_cutoff_hz;
     w.compensation = v > 0;
-    w.estimator = v == 1 ? "gm" : "proposed";
+    w.estimator = v == 1 ? "gm" : v == 3 ? "lowlag" : "proposed";
     CompensationVariant r;
-    r.name = v == 0 ? "off" : v == 1 ? ObserverName(gm.str()) : "proposed";
-    const std::string estimate = v == 1 ? r.name : "proposed";
+    r.name = v == 0 ? "off" : v == 1 ? ObserverName(gm.str()) : w.estimator;
+    const std::string estimate = v == 0 ? "proposed" : r.name;
     const WalkResult result = RunWalk(w);
     const LogSink& log = *result.loop.log;
     const Context& ctx = result.log_context();

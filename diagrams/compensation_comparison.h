@@ -1,6 +1,7 @@
 #pragma once
-// The paper's hardware experiments (Sec. V) in simulation: the same walk with a load three
-// times, disturbance compensation off, with the GM observer and with the proposed estimator:
+// The paper's hardware experiments (Sec. V) in simulation: the same walk with a load four
+// times, disturbance compensation off, with the GM observer, with the proposed estimator and
+// with the low-lag estimator (low_lag_estimator.h; beyond the paper):
 //   drag (Sec. V-A, Fig. 8): a 7 kg cart on a 0.5 m rope behind the torso;
 //   box  (Sec. V-B, Fig. 10): a 2 kg box on the torso for 10 s.
 // Per variant, over t >= t0: the RMS of pitch and roll (deg; the paper's Fig. 8 figure of
@@ -23,7 +24,7 @@ struct CompensationComparisonOptions {
 };
 
 struct CompensationVariant {
-  std::string name;  // off, gm10 (the cut-off), proposed
+  std::string name;  // off, gm10 (the cut-off), proposed, lowlag
   bool fell = false;
   double pitch_rms_deg = 0.0, roll_rms_deg = 0.0;
   std::array<double, 6> wrench_true_mean{};     // N, N m: f_ext_true_x..z, tau_ext_true_x..z
@@ -31,7 +32,7 @@ struct CompensationVariant {
   WalkSummary summary;
 };
 
-// Runs the three variants; `on_log` (optional) is called with each variant's name and result
+// Runs the four variants; `on_log` (optional) is called with each variant's name and result
 // before the next run (to write its log).
 std::vector<CompensationVariant> CompareCompensation(
     const CompensationComparisonOptions& options,

@@ -15,7 +15,7 @@ namespace braver {
 
 struct ObserverComparisonOptions {
   std::string disturbance = "torque:x:sine:amp=2.5:period=2";  // one disturbance spec
-  std::vector<std::string> observers = {"proposed", "gm:200", "gm:100", "gm:50", "gm:15", "gm:5"};  // Table I
+  std::vector<std::string> observers = {"proposed", "lowlag", "gm:200", "gm:100", "gm:50", "gm:15", "gm:5"};  // Table I + lowlag
   int runs = 10;
   double gyro_noise = 1.0;   // rad/s, eq. 32
   double duration_s = 12.0;  // s, each walk

@@ -18,6 +18,7 @@
 #include "systems/controllers/whole_body_planner.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/primitives/constant.h"
 #include "systems/sensors/joint_encoders.h"
@@ -80,7 +81,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
 }
 
 double ObserverCutoff(const std::string& observer) {
-  if (observer == "proposed") return 0.0;
+  if (observer == "proposed" || observer == "lowlag") return 0.0;
   if (observer.rfind("gm:", 0) == 0) {
     try {
       size_t used = 0;
@@ -89,12 +90,11 @@ double ObserverCutoff(const std::string& observer) {
     } catch (const std::exception&) {
     }
   }
-  throw InputError("unknown observer '" + observer + "'; use proposed or gm:<cut-off in Hz> (e.g. gm:10)");
+  throw InputError("unknown observer '" + observer + "'; use proposed, lowlag or gm:<cut-off in Hz> (e.g. gm:10)");
 }
 
 std::string ObserverName(const std::string& observer) {
-  ObserverCutoff(observer);
-  return observer == "proposed" ? observer : "gm" + observer.substr(3);
+  return ObserverCutoff(observer) == 0.0 ? observer : "gm" + observer.substr(3);
 }
 
 namespace {
@@ -169,7 +169,12 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   auto& log = b.Add<LogSink>("log", o.log_period_s, o.duration_s);
 
   using V6 = Eigen::Matrix<double, 6, 1>;
-  std::vector<std::pair<std::string, const System*>> estimators;
+  struct Estimator {
+    std::string name;
+    const System* system;
+    bool front_end;
+  };
+  std::vector<Estimator> estimators;
   const BaseStateEstimator* base_ptr = nullptr;
   if (!o.sensors) {
     b.Connect(plant.state(), controller.GetInput<RobotState>("state"));
@@ -203,14 +208,15 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   }
 
   std::vector<std::string> observers = o.observers;
-  const std::string chosen = o.estimator == "proposed" ? "proposed" : "gm:" + [&] {
+  const std::string chosen = o.estimator != "gm" ? o.estimator : "gm:" + [&] {
     std::ostringstream s;
     s << o.gm_cutoff_hz;
     return s.str();
   }();
-  if (o.estimator != "proposed" && o.estimator != "gm") throw InputError("unknown estimator '" + o.estimator + "'; valid: proposed, gm");
+  if (o.estimator != "proposed" && o.estimator != "lowlag" && o.estimator != "gm")
+    throw InputError("unknown estimator '" + o.estimator + "'; valid: proposed, lowlag, gm");
   bool have_chosen = false;
-  for (const auto& obs : observers) have_chosen = have_chosen || ObserverCutoff(obs) == ObserverCutoff(chosen);
+  for (const auto& obs : observers) have_chosen = have_chosen || ObserverName(obs) == ObserverName(chosen);
   if (!have_chosen) observers.push_back(chosen);
   for (const auto& obs : observers) {
     const std::string name = ObserverName(obs);
@@ -218,13 +224,20 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
       if (n == name) throw InputError("observer '" + obs + "' listed twice");
     loop.observer_names.push_back(name);
     std::unique_ptr<Diagram> est;
-    if (obs == "proposed") {
-      DisturbanceEstimatorConfig c;
+    // The Kalman filter's gyro noise R follows the IMU's when that is larger (eq. 32's test);
+    // eq. 18's window and the low-lag tables follow the controller's gait cycle.
+    auto front = [&](auto c) {
       c.period_s = T;
-      c.moving_average = o.moving_average;
-      // The Kalman filter's gyro noise R follows the IMU's when that is larger (eq. 32's test).
       c.kf.gyro_noise = std::max(c.kf.gyro_noise, o.imu.gyro_noise_stddev.maxCoeff());
+      c.gait_cycle_s = o.controller.gait.cycle_s;
+      return c;
+    };
+    if (obs == "proposed") {
+      DisturbanceEstimatorConfig c = front(DisturbanceEstimatorConfig{});
+      c.moving_average = o.moving_average;
       est = BuildDisturbanceEstimator(c, SystemName(name));
+    } else if (obs == "lowlag") {
+      est = BuildLowLagEstimator(front(LowLagEstimatorConfig{}), SystemName(name));
     } else {
       BaselineEstimatorConfig c;
       c.period_s = T;
@@ -235,11 +248,12 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
     b.Connect(observer_model, e.GetInput<ModelView>("model"));
     b.Connect(controller.GetOutput<Eigen::Matrix<double, 6, 1>>("tau"), e.GetInput<Eigen::Matrix<double, 6, 1>>("tau"));
     b.Connect(controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
-    if (obs == "proposed") b.Connect(imu_out, e.GetInput<ImuSample>("imu"));
-    if (o.compensation && ObserverCutoff(obs) == ObserverCutoff(chosen)) {
+    const bool front_end = ObserverCutoff(obs) == 0.0;  // proposed, lowlag: the IMU-based front end
+    if (front_end) b.Connect(imu_out, e.GetInput<ImuSample>("imu"));
+    if (o.compensation && name == ObserverName(chosen)) {
       b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("external_wrench"));
     }
-    estimators.push_back({name, &e});
+    estimators.push_back({name, &e, front_end});
   }
   }
   b.Connect(command.GetOutput<Eigen::Vector3d>("y"), controller.GetInput<Eigen::Vector3d>("command"));
@@ -283,10 +297,10 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(plant.external_wrench(), log.AddChannel<V6>("ext_true", {"f_ext_true_x", "f_ext_true_y", "f_ext_true_z", "tau_ext_true_x",
                                                                     "tau_ext_true_y", "tau_ext_true_z"},
                                                         {"N", "N", "N", "N m", "N m", "N m"}));
-  for (const auto& [name, e] : estimators) {
+  for (const auto& [name, e, front_end] : estimators) {
     b.Connect(e->GetOutput<V3>("f_ext"), log.AddChannel<V3>("f_" + SystemName(name), Cols("f_ext_" + name + "_", {"x", "y", "z"}), {"N", "N", "N"}));
     b.Connect(e->GetOutput<V3>("tau_ext"), log.AddChannel<V3>("tau_" + SystemName(name), Cols("tau_ext_" + name + "_", {"x", "y", "z"}), {"N m", "N m", "N m"}));
-    b.Connect(e->GetOutput<EstimatorHealth>(name == "proposed" ? "f_ext_health" : "observer_health"),
+    b.Connect(e->GetOutput<EstimatorHealth>(front_end ? "f_ext_health" : "observer_health"),
               log.AddChannel<EstimatorHealth>("health_" + SystemName(name), Cols(name + "_", {"valid", "bad_samples", "singular"})));
     if (name == loop.observer_names.front()) {
       b.Connect(e->GetOutput<V6>("forces"), log.AddChannel<V6>("grf_est", Cols("grf_est_", {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z"}),

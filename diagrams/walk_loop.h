@@ -33,8 +33,8 @@ struct WalkOptions {
   // `compensation` is on.
   bool sensors = true;               // false: the bare loop of Fig. 2 (no IMU, encoders, estimators)
   ImuConfig imu;                     // noise, bias, seed (noiseless by default)
-  std::vector<std::string> observers = {"proposed"};  // "proposed", "gm:<cutoff Hz>" (e.g. gm:10)
-  std::string estimator = "proposed";                  // proposed | gm
+  std::vector<std::string> observers = {"proposed"};  // "proposed", "lowlag", "gm:<cutoff Hz>" (e.g. gm:10)
+  std::string estimator = "proposed";                  // proposed | lowlag | gm
   double gm_cutoff_hz = 10.0;        // cut-off of the GM observer chosen by `estimator`
   bool moving_average = true;        // eq. 18 in the proposed estimator
   bool compensation = false;         // feed the chosen estimate to the trunk planner (eq. 21)
@@ -58,9 +58,11 @@ struct WalkLoop {
   std::vector<std::string> observer_names;      // log names: proposed, gm100, gm0.1, ...
 };
 
-// "gm:10" -> 10 (Hz); "proposed" -> 0; anything else is an InputError listing the forms.
+// "gm:10" -> 10 (Hz); "proposed", "lowlag" -> 0 (no cut-off: the front end of eqs. 2-17 with
+// eq. 18, or with the gait noise cancellers of low_lag_estimator.h); anything else is an
+// InputError listing the forms.
 double ObserverCutoff(const std::string& observer);
-// The log name of an observer: "proposed" or "gm<cutoff as written>" ("gm:0.1" -> "gm0.1").
+// The log name of an observer: "proposed", "lowlag" or "gm<cutoff as written>" ("gm:0.1" -> "gm0.1").
 std::string ObserverName(const std::string& observer);
 
 // The controller alone as a diagram "controller" with inputs state (RobotState),

@@ -1,62 +1,40 @@
 #include "systems/estimators/proposed_estimator.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "systems/estimators/wrench_mux.h"
 #include "systems/framework/diagram_builder.h"
+#include "systems/framework/input_error.h"
 #include "systems/primitives/moving_average.h"
+#include "systems/primitives/parameter_checks.h"
 
 namespace braver {
+
+int MovingAverageWindow(const DisturbanceEstimatorConfig& c) {
+  const double n = c.window_cycles * c.gait_cycle_s / c.period_s;
+  if (!(c.window_cycles >= 1) || !(c.gait_cycle_s > 0.0) || !(c.period_s > 0.0) || !std::isfinite(n) ||
+      std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
+    throw InputError("disturbance estimator: the moving average (eq. 18) spans k = " + std::to_string(c.window_cycles) +
+                     " gait cycles of gait.cycle_s = " + FormatValue(c.gait_cycle_s) + " s, which is not a whole number of " +
+                     FormatValue(c.period_s) + " s samples (N dt = k T); set gait.cycle_s to a multiple of " +
+                     FormatValue(c.period_s) + " s (e.g. 0.4)");
+  }
+  return static_cast<int>(std::lround(n));
+}
 
 std::unique_ptr<Diagram> BuildDisturbanceEstimator(const DisturbanceEstimatorConfig& config,
                                                    const std::string& name) {
   const double dt = config.period_s;
-  InteractionForceEstimatorConfig fc = config.forces;
-  AngularAccelerationKfConfig kc = config.kf;
-  ComForceEstimatorConfig cc = config.force;
-  ComTorqueEstimatorConfig tc = config.torque;
-  fc.period_s = kc.period_s = cc.period_s = tc.period_s = dt;
-
+  const int window = config.moving_average ? MovingAverageWindow(config) : 1;
   DiagramBuilder b(name);
-  auto& grf = b.Add<InteractionForceEstimator>("interaction_forces", fc);
-  auto& kf = b.Add<AngularAccelerationKf>("angular_acceleration_kf", kc);
-  auto& force = b.Add<ComForceEstimator>("com_force", cc);
-  auto& torque = b.Add<ComTorqueEstimator>("com_torque", tc);
-  auto& maf_f = b.Add<MovingAverage<3>>("moving_average_force", config.window, dt, config.moving_average);
-  auto& maf_t = b.Add<MovingAverage<3>>("moving_average_torque", config.window, dt, config.moving_average);
-  auto& mux = b.Add<WrenchMux>("wrench", dt);
-
-  b.Connect(grf.forces(), force.forces());
-  b.Connect(grf.forces(), torque.forces());
-  if (cc.leg_motion_correction) {
-    b.Connect(kf.omega(), force.omega());
-    b.Connect(kf.omega_dot(), force.omega_dot());
-  }
-  b.Connect(kf.omega(), torque.omega());
-  b.Connect(kf.omega_dot(), torque.omega_dot());
-  b.Connect(force.f_ext(), maf_f.u());
-  b.Connect(torque.tau_ext(), maf_t.u());
-  b.Connect(maf_f.y(), mux.force());
-  b.Connect(maf_t.y(), mux.torque());
-
-  b.ExportInput(grf.model(), "model");
-  b.ExportInput(force.model(), "model");
-  b.ExportInput(torque.model(), "model");
-  b.ExportInput(grf.tau(), "tau");
-  b.ExportInput(grf.gait(), "gait");
-  b.ExportInput(kf.imu(), "imu");
-  b.ExportInput(force.imu(), "imu");
-  b.ExportOutput(maf_f.y(), "f_ext");
-  b.ExportOutput(maf_t.y(), "tau_ext");
-  b.ExportOutput(mux.wrench(), "wrench");
-  b.ExportOutput(force.f_ext(), "f_ext_raw");
-  b.ExportOutput(torque.tau_ext(), "tau_ext_raw");
-  b.ExportOutput(grf.forces(), "forces");
-  b.ExportOutput(grf.contact(), "contact");
-  b.ExportOutput(kf.omega_dot(), "omega_dot");
-  b.ExportOutput(kf.omega(), "omega");
-  b.ExportOutput(grf.health(), "forces_health");
-  b.ExportOutput(force.health(), "f_ext_health");
-  b.ExportOutput(torque.health(), "tau_ext_health");
-  b.ExportOutput(kf.health(), "kf_health");
+  const EstimatorFrontEnd fe = AddEstimatorFrontEnd(b, config);
+  auto& maf_f = b.Add<MovingAverage<3>>("moving_average_force", window, dt, config.moving_average);
+  auto& maf_t = b.Add<MovingAverage<3>>("moving_average_torque", window, dt, config.moving_average);
+  b.Connect(fe.f_ext_raw(), maf_f.u());
+  b.Connect(fe.tau_ext_raw(), maf_t.u());
+  ExportEstimatorOutputs(b, maf_f.y(), maf_t.y(), dt);
+  ExportEstimatorFrontEnd(b, fe);
   return b.Build();
 }
 

@@ -25,28 +25,31 @@
 //           omega_dot       Vector<3>        rad/s^2, world (Kalman filter)
 //           omega           Vector<3>        rad/s, world (Kalman filter)
 //           forces_health, f_ext_health, tau_ext_health, kf_health  EstimatorHealth
-// Every block is sampled at `period_s` (the sub-configs' periods are overridden by it).
+// Every block is sampled at `period_s` (the sub-configs' periods are overridden by it). The blocks
+// of eqs. 2-17 are the shared front end (estimator_front_end.h).
+//
+// Eq. 18's window follows the gait the controller runs: N = k T / dt samples, T = gait_cycle_s
+// (the gait scheduler's GaitConfig::cycle_s), k = window_cycles. k T must be a whole number of
+// periods dt (within 1e-6 of one): otherwise the window cannot span whole cycles and
+// MovingAverageWindow throws an InputError naming gait.cycle_s.
 #include <memory>
 #include <string>
 
-#include "systems/estimators/angular_acceleration_kf.h"
-#include "systems/estimators/com_force_estimator.h"
-#include "systems/estimators/com_torque_estimator.h"
-#include "systems/estimators/interaction_force_estimator.h"
+#include "systems/estimators/estimator_front_end.h"
 #include "systems/estimators/momentum_observer.h"
 #include "systems/framework/diagram.h"
 
 namespace braver {
 
-struct DisturbanceEstimatorConfig {
-  double period_s = 2e-3;  // s (500 Hz)
-  InteractionForceEstimatorConfig forces;  // eqs. 2-7 (cut-off 500 Hz)
-  AngularAccelerationKfConfig kf;          // eqs. 11-16
-  ComForceEstimatorConfig force;           // eqs. 8, 10
-  ComTorqueEstimatorConfig torque;         // eqs. 9, 17
+struct DisturbanceEstimatorConfig : EstimatorFrontEndConfig {
   bool moving_average = true;  // eq. 18 on (the paper's proposed scheme) or off (pass-through)
-  int window = 200;            // N, samples: N dt = T = 0.4 s, the gait cycle
+  double gait_cycle_s = 0.4;   // T, s: the gait cycle (GaitConfig::cycle_s of the controller)
+  int window_cycles = 1;       // k: the window spans k gait cycles (N dt = k T; 0.4 s by default)
 };
+
+// N = round(k T / dt) (200 for 0.4 s at 500 Hz); InputError unless k >= 1, T > 0 and k T / dt is
+// within 1e-6 of an integer.
+int MovingAverageWindow(const DisturbanceEstimatorConfig& config);
 
 std::unique_ptr<Diagram> BuildDisturbanceEstimator(const DisturbanceEstimatorConfig& config = {},
                                                    const std::string& name = "disturbance_estimator");

@@ -1,5 +1,5 @@
-// The paper's Sec. V load experiments in simulation: the same walk three times, compensation
-// off, by the GM observer and by the proposed estimator.
+// The paper's Sec. V load experiments in simulation: the same walk four times, compensation
+// off, by the GM observer, by the proposed estimator and by the low-lag one.
 #include "diagrams/compensation_comparison.h"
 
 #include <gtest/gtest.h>
@@ -24,10 +24,11 @@ TEST(CompensationComparison, DraggingTheCartPullsWithItsFriction) {
   o.walk.speed = 0.1;
   o.walk.duration_s = 8.0;
   const auto variants = CompareCompensation(o);
-  ASSERT_EQ(variants.size(), 3u);
+  ASSERT_EQ(variants.size(), 4u);
   EXPECT_EQ(variants[0].name, "off");
   EXPECT_EQ(variants[1].name, "gm10");
   EXPECT_EQ(variants[2].name, "proposed");
+  EXPECT_EQ(variants[3].name, "lowlag");
   const double sin_theta = (0.38 + 0.0635 - 0.15) / 0.5, tan_theta = sin_theta / std::sqrt(1.0 - sin_theta * sin_theta);
   const double pull = 0.1 * 7.0 * 9.81 / (1.0 + 0.1 * tan_theta);
   for (const auto& v : variants) {
