@@ -81,11 +81,15 @@ GaitNoiseCanceller::Vec GaitNoiseCanceller::Smoothed(const Memory& m, const Vec&
   return s;
 }
 
+GaitNoiseCanceller::Vec GaitNoiseCanceller::Held(const Memory& m) const {
+  return m.smoothed_count > 0 ? m.smoothed[Wrap(m.smoothed_head - 1, span_)] : Vec::Zero();
+}
+
 void GaitNoiseCanceller::CalcY(const Context& ctx, Vec* y) const {
   const Memory& m = ctx.state(memory_);
   const Vec& u = ctx.input(u_);
-  if (!u.allFinite()) {  // hold the last smoothed value; Update leaves the state unchanged
-    *y = m.smoothed_count > 0 ? m.smoothed[Wrap(m.smoothed_head - 1, span_)] : Vec::Zero();
+  if (!u.allFinite()) {
+    *y = Held(m);
     return;
   }
   *y = Smoothed(m, u);
@@ -95,9 +99,11 @@ void GaitNoiseCanceller::CalcY(const Context& ctx, Vec* y) const {
 
 void GaitNoiseCanceller::Update(Context& ctx) const {
   Memory& m = ctx.mutable_state(memory_);
-  const Vec& u = ctx.input(u_);
-  if (!u.allFinite()) return;
-  const Vec s = Smoothed(m, u);
+  // A non-finite input enters both rings as the held value, marked as not walking, so that no
+  // window containing it is learnt from.
+  const bool finite = ctx.input(u_).allFinite();
+  const Vec u = finite ? ctx.input(u_) : Held(m);
+  const Vec s = finite ? Smoothed(m, u) : u;
   // The smoothing ring: u_k replaces the entry that leaves each axis' window.
   const int ring = max_window_ - 1;
   if (ring > 0) {
@@ -120,7 +126,7 @@ void GaitNoiseCanceller::Update(Context& ctx) const {
   Vec& slot = m.smoothed[m.smoothed_head];
   m.smoothed_sum += s - slot;
   slot = s;
-  const int bin = Bin(ctx.input(gait_));
+  const int bin = finite ? Bin(ctx.input(gait_)) : -1;
   m.unwalked += (bin < 0) - (m.bins[m.smoothed_head] < 0);
   m.bins[m.smoothed_head] = bin;
   m.smoothed_count = std::min(m.smoothed_count + 1, span_);

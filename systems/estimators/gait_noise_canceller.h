@@ -14,7 +14,9 @@
 //                                                 over the first 1 / learning_rate cycles)
 // Learning needs the last L samples all walking on a gait of cycle T (stance + swing duration of
 // the gait input within 1e-6 T of T); y = s (no cancellation) until every bin has been learnt
-// once, while standing, and while the gait's cycle differs from T (the table is kept).
+// once, while standing, and while the gait's cycle differs from T (the table is kept). A
+// non-finite input: y holds s_{k-1}, which also enters the rings in its place (marked as not
+// walking: no window containing it is learnt from).
 // The output delay is that of the smoothing alone, (W_i - 1) dt / 2; the table is learnt T/2 late,
 // which costs nothing for what repeats every cycle.
 //
@@ -77,6 +79,7 @@ class GaitNoiseCanceller final : public System {
  private:
   void CalcY(const Context& ctx, Vec* y) const;
   Vec Smoothed(const Memory& m, const Vec& u) const;  // s_k from the ring and u_k
+  Vec Held(const Memory& m) const;                    // s_{k-1} (0 before the first sample)
   int Bin(const GaitState& gait) const;               // b_k, or -1 when not walking on a cycle of T
 
   GaitNoiseCancellerConfig config_;

@@ -6,56 +6,19 @@
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <tuple>
 
-#include "plants/braver_plant.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/simulator.h"
-#include "tests/estimators/estimator_test_util.h"
+#include "systems/primitives/moving_average.h"
+#include "systems/framework/input_error.h"
+#include "tests/estimators/estimator_diagram_rig.h"
 
 namespace braver {
 namespace {
 
 using namespace test;
-
-struct Rig {
-  std::unique_ptr<Diagram> diagram;
-  std::unique_ptr<RobotModel> model;
-  const BraverPlant* plant = nullptr;
-  const Diagram* est = nullptr;
-};
-
-// Plant in flight, joints held, wrench w(t) at the torso CoM, exact IMU, an estimator diagram.
-Rig MakeRig(std::unique_ptr<Diagram> estimator, std::function<V6(double)> wrench, bool imu_input = true) {
-  Rig r;
-  PlantConfig pc;
-  pc.contact.enabled = false;
-  pc.initial_torso_height = 5.0;
-  pc.initial_joint_positions = NominalStance();
-  DiagramBuilder b("flight");
-  b.SetBaseStep(0.5e-3);
-  auto& plant = b.Add<BraverPlant>("plant", pc, kDt);
-  r.model = std::make_unique<RobotModel>(plant.model());
-  auto& model = b.Add<ModelBlock>("model", *r.model);
-  auto& pd = b.Add<JointPd>("pd", NominalStance(), 100.0, 0.5);
-  auto& w = b.Add<FunctionSource<V6>>("wrench", std::move(wrench));
-  auto& imu = b.Add<ExactImu>("imu");
-  auto& gait = b.Add<FunctionSource<GaitState>>("gait", [](double) { return Flying(); });
-  auto& est = b.Add(std::move(estimator));
-  b.Connect(plant.state(), model.state());
-  b.Connect(plant.state(), pd.state());
-  b.Connect(pd.tau(), plant.tau());
-  b.Connect(w.y(), plant.wrench());
-  b.Connect(plant.torso(), imu.torso());
-  b.Connect(model.model(), est.GetInput<ModelView>("model"));
-  b.Connect(pd.tau(), est.GetInput<V6>("tau"));
-  b.Connect(gait.y(), est.GetInput<GaitState>("gait"));
-  if (imu_input) b.Connect(imu.imu(), est.GetInput<ImuReading>("imu"));
-  r.plant = &plant;
-  r.est = &est;
-  r.diagram = b.Build();
-  return r;
-}
 
 V6 ConstantWrench(double) {
   V6 w;
@@ -147,6 +110,42 @@ TEST(ProposedEstimatorTest, TheBlocksOfThePaperAreVisibleInTheGraph) {
     EXPECT_GE(d->FindOutput(port), 0) << port;
   auto base = BuildBaselineEstimator();
   EXPECT_NE(ToDot(*base).find("MomentumObserver"), std::string::npos);
+}
+
+// The message of the InputError f() throws ("" if none).
+template <class F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Eq. 18's rule N dt = k T: the window follows the gait cycle it is given.
+TEST(ProposedEstimatorTest, MovingAverageWindowFollowsTheGaitCycle) {
+  DisturbanceEstimatorConfig c;
+  for (const auto& [cycle, cycles, n] : {std::tuple{0.4, 1, 200}, {0.36, 1, 180}, {0.44, 1, 220}, {0.4, 2, 400}}) {
+    c.gait_cycle_s = cycle;
+    c.window_cycles = cycles;
+    EXPECT_EQ(MovingAverageWindow(c), n) << cycle;
+    const auto d = BuildDisturbanceEstimator(c);
+    const auto* maf = dynamic_cast<const MovingAverage<3>*>(d->FindChild("moving_average_torque"));
+    ASSERT_NE(maf, nullptr);
+    EXPECT_EQ(maf->window(), n) << cycle;
+  }
+  c.window_cycles = 1;
+  c.gait_cycle_s = 0.401;  // 200.5 samples
+  const std::string e = ErrorOf([&] { MovingAverageWindow(c); });
+  for (const char* part : {"gait.cycle_s", "0.401", "N dt = k T"}) EXPECT_NE(e.find(part), std::string::npos) << e;
+  EXPECT_NE(ErrorOf([&] { BuildDisturbanceEstimator(c); }).find("gait.cycle_s"), std::string::npos);
+  c.moving_average = false;  // no window, no constraint
+  EXPECT_NO_THROW(BuildDisturbanceEstimator(c));
+  c.gait_cycle_s = 0.4;
+  c.window_cycles = 0;
+  c.moving_average = true;
+  EXPECT_NE(ErrorOf([&] { MovingAverageWindow(c); }).find("k = 0"), std::string::npos);
 }
 
 }  // namespace
