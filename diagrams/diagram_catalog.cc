@@ -3,6 +3,7 @@
 #include "diagrams/filter_demo.h"
 #include "diagrams/plant_diagram.h"
 #include "diagrams/walk_loop.h"
+#include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 
 namespace braver {
@@ -28,6 +29,8 @@ const std::vector<CatalogEntry>& DiagramCatalog() {
        }},
       {"estimator", "the proposed disturbance estimator alone (Fig. 1: eqs. 2-18)", [] { return BuildDisturbanceEstimator(); }},
       {"gm-observer", "the generalized-momentum baseline alone (10 Hz)", [] { return BuildBaselineEstimator(); }},
+      {"lowlag-estimator", "the low-lag estimator alone (eqs. 2-17, then gait noise cancellers in place of eq. 18; issue 11)",
+       [] { return BuildLowLagEstimator(); }},
       {"controller", "the walking controller alone (the nested diagram of closed-loop)",
        [] {
          const RobotModel model(UrdfModel::BraverUrdfPath());

@@ -16,28 +16,32 @@
 // a window of T_s) plus the Kalman filter's differentiated gyro noise averaged over the window,
 // ~ sigma^2 / T_s^2 (an average of a derivative is a difference over T_s); their sum is least at
 // T_s ~ sigma^(1/2). T1 = 0.30 s is where the Table I run (torque:x:sine:amp=2.5:period=2,
-// eq. 32 noise of 1 rad/s, 10 seeds) has its least MSE (measured 1.50 (N m)^2 at 0.30 s, 1.50 at
-// 0.32 s, 1.59 at 0.24 s, 1.79 at 0.20 s; the moving average: 1.61). At the default
-// sigma_omega = 0.01 rad/s the floors T0 hold: 0.04 s (20 samples) on x, y and on the torque,
-// 0.10 s on the vertical force, whose touch-down noise between 5 and 20 Hz does not repeat
-// exactly from cycle to cycle (0.52 N RMS at 0.5 m/s with 0.04 s, 0.25 N with 0.10 s).
+// eq. 32 noise of 1 rad/s, 10 seeds) has its least MSE: 1.50 (N m)^2 at 0.30 s and at 0.32 s,
+// 1.59 at 0.24 s, 1.68 at 0.22 s (the moving average: 1.61). At the default sigma_omega =
+// 0.01 rad/s the floors T0 hold: 0.04 s (20 samples) on x, y and on the torque, 0.10 s on the
+// vertical force, whose touch-down noise between 5 and 20 Hz does not repeat exactly from cycle
+// to cycle (its RMS about the mean at 0.5 m/s: 0.52 N with 0.04 s, 0.25 N with 0.10 s).
 //
-// Method chosen, and the alternatives measured (offline on `run walk --maf off` logs, the same
-// raw estimates; RMSE after 2 s; noiseless Fig. 5 sines 10 N force / 2.5 N m torque; vertical
-// noise floor at 0.5 m/s; 60 N push centroid delay; eq. 32 MSE of the torque, 3 seeds):
+// Method chosen, and the alternatives measured (offline, on the raw estimates f_ext_raw and
+// tau_ext_raw of `run walk --maf off` logs, the same walks; RMSE after 2 s of the noiseless
+// Fig. 5 sines, 10 N force / 2.5 N m torque; the vertical force's RMS about its mean at
+// 0.5 m/s without disturbance; the 60 N push's centroid delay; the eq. 32 torque MSE):
 //  - chosen: a gait-phase-indexed table of the periodic component, learnt slowly (detrended by
-//    one cycle's centred mean) and subtracted, after a short moving average whose length
-//    follows the gyro noise: 0.57 N / 0.18 N m; push +0.007 s; eq. 32 MSE 1.50 (N m)^2.
-//  - a Kalman filter with the disturbance a random walk plus 10 (or 20) oscillators at the gait
-//    harmonics (steady-state gain): its white-noise random walk makes the disturbance path a
+//    one cycle's centred mean, so that a slow disturbance does not enter it) and subtracted,
+//    after a short moving average whose length follows the gyro noise: 0.57 N / 0.18 N m,
+//    vertical 0.25 N, push +0.007 s, eq. 32 MSE 1.50 (N m)^2 (10 seeds; 1.61 for eq. 18).
+//  - a Kalman filter with the disturbance as a random walk plus 10 or 20 oscillators at the
+//    gait harmonics (steady-state gain): its random walk makes the disturbance path a
 //    first-order low-pass, so it trades lag against noise like one: 1.13 N / 0.32 N m with a
-//    0.38 N vertical floor, or 0.71 N with a 1.09 N floor, or a 0.15 N floor at 2.6 N and a
-//    push centroid 0.11 s late; under eq. 32 noise no tuning came within 1.5 x the moving average.
-//  - a comb notch (the same cancellation indexed by sample delay N = T / dt, fixed rate, no
-//    start-up mean, no detrend): the same in steady state, but a disturbance leaks into the
-//    comb (the slow sine, a step) and the first cycles are not cancelled (figures in the README).
-//  - a first- or second-order low-pass alone: it leaves the periodic noise (0.88 N / 0.30 N m
-//    at 10 Hz, a 0.9 N vertical floor at 0.5 m/s).
+//    0.38 N (10 harmonics) or 0.25 N (20) vertical floor and a +0.024 s push, or 0.71 N with a
+//    1.09 N floor, or a 0.15 N floor at 2.65 N with the push +0.114 s late; under eq. 32 noise
+//    3.09 (N m)^2 at each of three tunings (3 seeds), 1.9 x eq. 18's.
+//  - a comb notch (the same subtraction indexed by sample delay N = T / dt, a fixed rate, no
+//    start-up mean, no detrend), after the same 0.04 s average: 0.67 N / 0.20 N m with a 0.67 N
+//    vertical floor at rate 0.05, 0.91 N / 0.28 N m and 0.38 N at rate 0.2 (the chosen stage
+//    with 0.04 s: 0.52 N).
+//  - a first-order low-pass alone: it leaves the periodic noise, 0.88 N / 0.30 N m at 10 Hz with
+//    a 1.39 N vertical floor (0.91 N at 5 Hz).
 #include <Eigen/Core>
 #include <memory>
 #include <string>

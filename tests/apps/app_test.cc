@@ -83,14 +83,21 @@ TEST(App, EveryEstimatorWiringDraws) {
   const std::string dir = testing::TempDir() + "/app_variants";
   std::filesystem::create_directories(dir);
   testing::internal::CaptureStdout();
-  for (const char* name : {"observers", "estimator", "gm-observer"}) {
+  for (const char* name : {"observers", "estimator", "gm-observer", "lowlag-estimator"}) {
     EXPECT_EQ(RunBraver({"graph", name, "-o", dir + "/" + name + ".dot"}), 0) << name;
   }
   const std::string dot = dir + "/gm5.dot";
   EXPECT_EQ(RunBraver({"run", "walk", "--estimator", "gm", "--gm-cutoff", "5", "--compensation", "on", "--out", dir + "/run",
                        "--graph", dot}),
             0);
+  const std::string low = dir + "/lowlag.dot";
+  EXPECT_EQ(RunBraver({"run", "walk", "--observers", "proposed,lowlag,gm:10", "--estimator", "lowlag", "--compensation", "on",
+                       "--graph", low}),
+            0);
   testing::internal::GetCapturedStdout();
+  std::ifstream low_in(low);
+  const std::string low_text((std::istreambuf_iterator<char>(low_in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(low_text, testing::HasSubstr("GaitNoiseCanceller"));
   std::ifstream in(dot);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_THAT(text, testing::HasSubstr("gm5"));

@@ -12,6 +12,10 @@
 //   BM_PaperObservers   the same with the paper's comparison set side by side (`--observers
 //                       proposed,gm:100,gm:10,gm:5,gm:1,gm:0.1`) and the base state estimator
 //   BM_Proposed, BM_Baseline, BM_BaseState   each alone
+//   BM_LowLag           the low-lag estimator (BuildLowLagEstimator: the same front end, the
+//                       gait noise cancellers in place of eq. 18) alone
+//   BM_LowLagStage      its last stage alone: the two GaitNoiseCanceller blocks (force, torque)
+//                       fed the raw estimates the walk's front end gave (issue 11: <= 5 us)
 //   BM_ReplayOnly       the replay source alone (framework and copying of the inputs: a floor
 //                       included in every figure above)
 //   BM_AllEstimatorsWithModel   BM_AllEstimators plus the observers' own RobotModel update at the
@@ -42,6 +46,8 @@
 #include "diagrams/walk_loop.h"
 #include "systems/controllers/robot_model_block.h"
 #include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/gait_noise_canceller.h"
+#include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
@@ -61,6 +67,7 @@ struct Inputs {
   GaitState gait;
   ImuSample imu;
   JointSample joints;
+  Eigen::Vector3d f_raw = Eigen::Vector3d::Zero(), tau_raw = Eigen::Vector3d::Zero();  // the front end's, N, N m
 };
 
 // The inputs at every tick of `seconds` of the default walk (sensors on, truth to the controller,
@@ -75,6 +82,9 @@ std::vector<Inputs> RecordInputs(double seconds) {
   const OutputPort<RobotState> observed =
       o.estimated_state || !o.observers_on_controller_state ? base->state() : loop.plant->state();
   const OutputPort<GaitState> gait = loop.controller->GetOutput<GaitState>("gait");
+  const System* proposed = loop.diagram->FindChild("proposed");
+  const auto f_raw = proposed->GetOutput<Eigen::Vector3d>("f_ext_raw");
+  const auto tau_raw = proposed->GetOutput<Eigen::Vector3d>("tau_ext_raw");
   Simulator sim(*loop.diagram);
   sim.Initialize();
   std::vector<Inputs> rec;
@@ -84,7 +94,7 @@ std::vector<Inputs> RecordInputs(double seconds) {
     const RobotState& x = c.Get(loop.plant->state());
     if (!x.q.allFinite() || !x.v.allFinite() || x.q[2] < 0.15) break;  // fell: keep what was recorded
     rec.push_back({c.Get(observed), c.Get(loop.tau), c.Get(gait), c.Get(imu->sample()),
-                   c.Get(encoders->sample())});
+                   c.Get(encoders->sample()), c.Get(f_raw), c.Get(tau_raw)});
     sim.AdvanceTo((k + 1) * kDt);
   }
   return rec;
@@ -134,6 +144,8 @@ class InputsReplay final : public System {
     gait_ = DeclareOutput<GaitState>("gait", "", &InputsReplay::CalcGait, {});
     imu_ = DeclareOutput<ImuSample>("imu", "", &InputsReplay::CalcImu, {});
     joints_ = DeclareOutput<JointSample>("joints", "", &InputsReplay::CalcJoints, {});
+    f_raw_ = DeclareOutput<Eigen::Vector3d>("f_raw", "N", &InputsReplay::CalcForce, {});
+    tau_raw_ = DeclareOutput<Eigen::Vector3d>("tau_raw", "N m", &InputsReplay::CalcTorque, {});
     index_ = DeclareState<long>("index", 0L);
   }
   std::string kind() const override { return "InputsReplay"; }
@@ -142,6 +154,8 @@ class InputsReplay final : public System {
   OutputPort<GaitState> gait() const { return gait_; }
   OutputPort<ImuSample> imu() const { return imu_; }
   OutputPort<JointSample> joints() const { return joints_; }
+  OutputPort<Eigen::Vector3d> f_raw() const { return f_raw_; }
+  OutputPort<Eigen::Vector3d> tau_raw() const { return tau_raw_; }
   void Update(Context& ctx) const override { ++ctx.mutable_state(index_); }
 
  private:
@@ -153,6 +167,8 @@ class InputsReplay final : public System {
   void CalcGait(const Context& ctx, GaitState* out) const { *out = At(ctx).gait; }
   void CalcImu(const Context& ctx, ImuSample* out) const { *out = At(ctx).imu; }
   void CalcJoints(const Context& ctx, JointSample* out) const { *out = At(ctx).joints; }
+  void CalcForce(const Context& ctx, Eigen::Vector3d* out) const { *out = At(ctx).f_raw; }
+  void CalcTorque(const Context& ctx, Eigen::Vector3d* out) const { *out = At(ctx).tau_raw; }
 
   const std::vector<Inputs>& inputs_;
   const ModelRing& ring_;
@@ -161,12 +177,14 @@ class InputsReplay final : public System {
   OutputPort<GaitState> gait_;
   OutputPort<ImuSample> imu_;
   OutputPort<JointSample> joints_;
+  OutputPort<Eigen::Vector3d> f_raw_, tau_raw_;
   StateIndex<long> index_;
 };
 
-// Which estimators a benchmark ticks: "proposed", "gm:<Hz>", "base"; and "model": the observers'
-// model evaluated in the tick at the base state estimate (RobotModelBlock, as the walk does) instead
-// of the ring's.
+// Which estimators a benchmark ticks: "proposed", "lowlag", "gm:<Hz>", "base"; "stage": the
+// low-lag estimator's two GaitNoiseCanceller blocks alone on the recorded raw estimates; and
+// "model": the observers' model evaluated in the tick at the base state estimate
+// (RobotModelBlock, as the walk does) instead of the ring's.
 std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, const RobotModel& prototype,
                                          const ModelRing& ring) {
   DiagramBuilder b("estimators");
@@ -187,10 +205,26 @@ std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, 
     }
   }
   for (const std::string& w : which) {
-    if (w == "base" || w == "model") continue;
+    if (w == "stage") {
+      const LowLagEstimatorConfig lc;
+      GaitNoiseCancellerConfig c;
+      c.smoothing_s = LowLagSmoothing(lc.force_smoothing_s, lc);
+      auto& force = b.Add<GaitNoiseCanceller>("canceller_force", c);
+      c.smoothing_s = LowLagSmoothing(lc.torque_smoothing_s, lc);
+      auto& torque = b.Add<GaitNoiseCanceller>("canceller_torque", c);
+      b.Connect(in.f_raw(), force.u());
+      b.Connect(in.tau_raw(), torque.u());
+      b.Connect(in.gait(), force.gait());
+      b.Connect(in.gait(), torque.gait());
+    }
+  }
+  for (const std::string& w : which) {
+    if (w == "base" || w == "model" || w == "stage") continue;
     std::unique_ptr<Diagram> est;
     if (w == "proposed") {
       est = BuildDisturbanceEstimator();  // moving average on
+    } else if (w == "lowlag") {
+      est = BuildLowLagEstimator();
     } else {
       BaselineEstimatorConfig c;
       c.observer.cutoff_hz = std::stod(w.substr(3));
@@ -202,7 +236,7 @@ std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, 
     b.Connect(model, e.GetInput<ModelView>("model"));
     b.Connect(in.tau(), e.GetInput<Vector6>("tau"));
     b.Connect(in.gait(), e.GetInput<GaitState>("gait"));
-    if (w == "proposed") b.Connect(in.imu(), e.GetInput<ImuSample>("imu"));
+    if (w == "proposed" || w == "lowlag") b.Connect(in.imu(), e.GetInput<ImuSample>("imu"));
   }
   return b.Build();
 }
@@ -248,6 +282,8 @@ void BM_PaperObservers(benchmark::State& s) {
 void BM_Proposed(benchmark::State& s) { TimeTicks(s, {"proposed"}); }
 void BM_Baseline(benchmark::State& s) { TimeTicks(s, {"gm:10"}); }
 void BM_BaseState(benchmark::State& s) { TimeTicks(s, {"base"}); }
+void BM_LowLag(benchmark::State& s) { TimeTicks(s, {"lowlag"}); }
+void BM_LowLagStage(benchmark::State& s) { TimeTicks(s, {"stage"}); }
 void BM_ReplayOnly(benchmark::State& s) { TimeTicks(s, {}); }
 void BM_AllEstimatorsWithModel(benchmark::State& s) { TimeTicks(s, {"base", "model", "proposed", "gm:10"}); }
 
@@ -260,6 +296,8 @@ BENCHMARK(braver::BM_PaperObservers)->Iterations(2500)->UseManualTime()->Unit(be
 BENCHMARK(braver::BM_Proposed)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_Baseline)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_BaseState)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_LowLag)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(braver::BM_LowLagStage)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_ReplayOnly)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(braver::BM_AllEstimatorsWithModel)->Iterations(2500)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

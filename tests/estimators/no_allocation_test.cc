@@ -1,5 +1,5 @@
-// Ticking every estimator block (the proposed estimator diagram, the GM baseline, the base state
-// estimator) allocates nothing on the heap: global operator new is replaced in this test binary
+// Ticking every estimator block (the proposed estimator diagram, the GM baseline, the low-lag
+// estimator, the base state estimator) allocates nothing on the heap: global operator new is replaced in this test binary
 // and counted around AdvanceTo. Also prints the cost of one 500 Hz tick of the estimators.
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 #include <new>
 
 #include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
@@ -77,14 +78,16 @@ TEST(Estimators, TicksAllocateNothing) {
   });
   auto& est = b.Add(BuildDisturbanceEstimator());
   auto& gm = b.Add(BuildBaselineEstimator());
+  auto& low = b.Add(BuildLowLagEstimator());  // its gait noise cancellers learn from 0.4 s on
   auto& base = b.Add<BaseStateEstimator>("base", model);
   b.Connect(state.y(), mb.state());
-  for (System* d : {static_cast<System*>(&est), static_cast<System*>(&gm)}) {
+  for (System* d : {static_cast<System*>(&est), static_cast<System*>(&gm), static_cast<System*>(&low)}) {
     b.Connect(mb.model(), d->GetInput<ModelView>("model"));
     b.Connect(tau.y(), d->GetInput<V6>("tau"));
     b.Connect(gait.y(), d->GetInput<GaitState>("gait"));
   }
   b.Connect(imu.y(), est.GetInput<ImuReading>("imu"));
+  b.Connect(imu.y(), low.GetInput<ImuReading>("imu"));
   b.Connect(imu.y(), base.imu());
   b.Connect(joints.y(), base.joints());
   b.Connect(gait.y(), base.gait());
@@ -98,9 +101,10 @@ TEST(Estimators, TicksAllocateNothing) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(sim.context().Get(est.GetOutput<V6>("wrench")).allFinite());
+  EXPECT_TRUE(sim.context().Get(low.GetOutput<V6>("wrench")).allFinite());
   EXPECT_TRUE(sim.context().Get(base.state()).q.allFinite());
-  std::printf("[ measured ] one 2 ms tick of sources, model, proposed estimator, baseline and base state "
-              "estimator: %.1f us\n", wall / 1000.0 * 1e6);
+  std::printf("[ measured ] one 2 ms tick of sources, model, proposed estimator, baseline, low-lag estimator and "
+              "base state estimator: %.1f us\n", wall / 1000.0 * 1e6);
 }
 
 }  // namespace
