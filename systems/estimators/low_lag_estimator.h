@@ -47,6 +47,7 @@
 #include <string>
 
 #include "systems/estimators/estimator_front_end.h"
+#include "systems/estimators/gait_noise_canceller.h"
 #include "systems/framework/diagram.h"
 
 namespace braver {
@@ -61,6 +62,11 @@ struct LowLagEstimatorConfig : EstimatorFrontEndConfig {
 
 // T_s per axis from the rule above (floors, T1 and kf.gyro_noise of `config`).
 Eigen::Vector3d LowLagSmoothing(const Eigen::Vector3d& floors, const LowLagEstimatorConfig& config);
+// The configurations of the two GaitNoiseCanceller blocks (force, torque) the diagram uses.
+struct LowLagStageConfigs {
+  GaitNoiseCancellerConfig force, torque;
+};
+LowLagStageConfigs LowLagStage(const LowLagEstimatorConfig& config);
 
 // Exported ports: those of BuildDisturbanceEstimator (f_ext, tau_ext, wrench, f_ext_raw,
 // tau_ext_raw, forces, contact, omega_dot, omega and the health outputs; inputs model, tau, gait,

@@ -206,12 +206,9 @@ std::unique_ptr<Diagram> BuildEstimators(const std::vector<std::string>& which, 
   }
   for (const std::string& w : which) {
     if (w == "stage") {
-      const LowLagEstimatorConfig lc;
-      GaitNoiseCancellerConfig c;
-      c.smoothing_s = LowLagSmoothing(lc.force_smoothing_s, lc);
-      auto& force = b.Add<GaitNoiseCanceller>("canceller_force", c);
-      c.smoothing_s = LowLagSmoothing(lc.torque_smoothing_s, lc);
-      auto& torque = b.Add<GaitNoiseCanceller>("canceller_torque", c);
+      const LowLagStageConfigs stage = LowLagStage(LowLagEstimatorConfig{});
+      auto& force = b.Add<GaitNoiseCanceller>("canceller_force", stage.force);
+      auto& torque = b.Add<GaitNoiseCanceller>("canceller_torque", stage.torque);
       b.Connect(in.f_raw(), force.u());
       b.Connect(in.tau_raw(), torque.u());
       b.Connect(in.gait(), force.gait());
