@@ -1,7 +1,8 @@
 # braver_app_lib: the command-line program's logic (tested in tests/apps); braver: its main().
 file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(FILTER _srcs EXCLUDE REGEX "main\\.cc$")
-add_library(braver_app_lib STATIC ${_srcs})
+include(viewer/viewer.cmake)  # the replay page, embedded as build/apps/replay_template.cc
+add_library(braver_app_lib STATIC ${_srcs} ${REPLAY_TEMPLATE_CC})
 target_link_libraries(braver_app_lib PUBLIC braver_reports braver_diagrams braver_sweeps CLI11::CLI11)
 target_include_directories(braver_app_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/braver>)

@@ -13,6 +13,7 @@
 #include "apps/run_command.h"
 #include "apps/sweep_command.h"
 #include "apps/version.h"
+#include "apps/view_command.h"
 #include "apps/walk_scenario.h"
 #include "diagrams/block_library.h"
 #include "systems/framework/input_error.h"
@@ -38,6 +39,7 @@ const std::vector<Command>& Commands() {
       {"demo", "run the main demo and say where its log and plots went", DemoCommand},
       {"run", "run a scenario: braver run SCENARIO --out DIR [options] (braver run --help lists them)", RunCommand},
       {"graph", "draw a diagram: braver graph NAME|SPEC.yaml -o FILE.svg|.png|.dot", GraphCommand},
+      {"view", "the replay page of run folders: braver view DIR... [-o FILE.html] (3D robot, timeline, plots)", ViewCommand},
       {"blocks", "list the block types a diagram spec can use", BlocksCommand},
       {"model", "print the robot model at one state as JSON: braver model --random SEED|--state FILE --json", ModelCommand},
       {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},

@@ -8,6 +8,7 @@
 #include "apps/cli.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
+#include "apps/replay_page.h"
 #include "diagrams/plant_diagram.h"
 #include "systems/framework/input_error.h"
 #include "systems/framework/simulator.h"
@@ -78,6 +79,7 @@ int DropScenario(const std::vector<std::string>& args) {
                 "drop: sum of contact forces %.3f N vs m g %.3f N (relative error %.2e), final torso height %.4f m, %s",
                 s.contact_force_sum_n.z(), s.weight_n, s.relative_error, s.final_torso_height_m,
                 s.settled ? "settled" : "NOT settled");
+  std::cout << "replay: " << ReplayPage::WriteForRun(out, o.urdf_path) << " (open it in a browser)\n";
   std::cout << line << "\nwrote " << log << " and " << out << "/summary.json\n";
   if (plot && Plot(log, out + "/drop.png", {"base_z", "grf_left_z,grf_right_z", "imu_fz"}, "drop"))
     std::cout << "wrote " << out << "/drop.png\n";

@@ -7,6 +7,7 @@
 
 #include "apps/cli.h"
 #include "apps/output_folder.h"
+#include "apps/replay_page.h"
 #include "diagrams/compensation_comparison.h"
 #include "diagrams/walk_summary.h"
 #include "plants/disturbance_spec.h"
@@ -38,7 +39,12 @@ int LoadExperiment(const std::vector<std::string>& args, const std::string& name
     PrepareOutputFolder(dir);
     r.loop.log->WriteCsv(r.log_context(), dir + "/log.csv");
     std::ofstream(dir + "/summary.json") << ToJson(r.summary);
+    ReplayPage::WriteForRun(dir, o.walk.plant.urdf_path);
   });
+  ReplayPage compare;
+  for (const auto& v : variants) compare.AddRun(out + "/" + v.name, v.name, o.walk.plant.urdf_path);
+  compare.Write(out + "/replay.html");
+  std::cout << "replay: " << out << "/replay.html (the variants side by side; each variant's own in its folder)\n";
   std::ostringstream md;
   md << title << "\nLoad";
   for (const auto& l : loads) md << " " << l;

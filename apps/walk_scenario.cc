@@ -11,6 +11,7 @@
 #include "apps/cli.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
+#include "apps/replay_page.h"
 #include "diagrams/controller_config_file.h"
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
@@ -121,6 +122,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
   std::ofstream(out + "/summary.json") << SummaryJson(o, r);
+  std::cout << "replay: " << ReplayPage::WriteForRun(out, o.plant.urdf_path) << " (open it in a browser)\n";
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "") << "\n";
   if (plot) {
@@ -154,6 +156,12 @@ int WalkDemo(const std::vector<std::string>& args) {
     if (!value.empty()) a.push_back(value);
   }
   a.insert(a.end(), args.begin(), args.end());
+  std::string out = "out/demo";
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] == "--out" && i + 1 < a.size()) out = a[i + 1];
+    if (a[i].rfind("--out=", 0) == 0) out = a[i].substr(6);
+  }
+  std::cout << "braver demo: the replay page will be " << out << "/replay.html (written when the run ends)\n";
   std::cout << "braver demo: BRAVER walking at 0.1 m/s for 12 s under a 5 N lateral sine force, pushed forward "
                "with 60 N for 0.1 s at t = 6 s\n";
   return WalkScenario(a);

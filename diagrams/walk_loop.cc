@@ -275,6 +275,9 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
                                                   {"m", "m", "m", "m", "m", "m"}));
   b.Connect(telemetry.com_des(), log.AddChannel<Eigen::Vector3d>("com_des", {"com_des_x", "com_des_y", "com_des_z"}, {"m", "m", "m"}));
   b.Connect(telemetry.gait_flags(), log.AddChannel<Eigen::Vector4d>("gait", {"phase_left", "phase_right", "contact_left", "contact_right"}));
+  b.Connect(telemetry.com(), log.AddChannel<Eigen::Vector3d>("com", {"com_x", "com_y", "com_z"}, {"m", "m", "m"}));
+  if (pc.cart.enabled) b.Connect(telemetry.cart(), log.AddChannel<Eigen::Vector4d>("cart", {"cart_x", "cart_y", "cart_z", "rope_tension"}, {"m", "m", "m", "N"}));
+  if (pc.box.enabled) b.Connect(telemetry.box(), log.AddChannel<Eigen::Matrix<double, 1, 1>>("box", {"box_attached"}));
   b.Connect(disturbance.wrench(), log.AddChannel<V6>("disturbance", {"dist_fx", "dist_fy", "dist_fz", "dist_tx", "dist_ty", "dist_tz"},
                                                      {"N", "N", "N", "N m", "N m", "N m"}));
   // Estimates against the truth.

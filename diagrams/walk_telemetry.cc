@@ -20,6 +20,9 @@ WalkTelemetry::WalkTelemetry(std::string name, double period_s) : System(std::mo
   gait_ = DeclareInput<GaitState>("gait");
   plant_state_ = DeclareInput<PlantStateView>("plant_state");
   feet_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("feet", "m", &WalkTelemetry::CalcFeet, {plant_state_.index});
+  com_ = DeclareOutput<Eigen::Vector3d>("com", "m", &WalkTelemetry::CalcCom, {plant_state_.index});
+  cart_ = DeclareOutput<Eigen::Vector4d>("cart", "m, N", &WalkTelemetry::CalcCart, {plant_state_.index});
+  box_ = DeclareOutput<Eigen::Matrix<double, 1, 1>>("box", "", &WalkTelemetry::CalcBox, {plant_state_.index});
   base_ = DeclareOutput<Eigen::Matrix<double, 9, 1>>("base", "m, rad, m/s", &WalkTelemetry::CalcBase, {state_.index});
   joints_ = DeclareOutput<Eigen::Matrix<double, 12, 1>>("joints", "rad, rad/s", &WalkTelemetry::CalcJoints, {state_.index});
   grf_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("grf", "N", &WalkTelemetry::CalcGrf, {contact_.index});
@@ -52,5 +55,9 @@ void WalkTelemetry::CalcFeet(const Context& c, Eigen::Matrix<double, 6, 1>* out)
   const PlantState& p = *c.input(plant_state_).state;
   out->head<3>() = p.contact_points[0];
   out->tail<3>() = p.contact_points[1];
+}
+void WalkTelemetry::CalcCart(const Context& c, Eigen::Vector4d* out) const {
+  const PlantState& p = *c.input(plant_state_).state;
+  *out << p.cart_position, p.rope_tension;
 }
 }  // namespace braver

@@ -7,6 +7,9 @@
 //   com_des Vector<3>   com_des_x y z (m)
 //   feet    Vector<6>   foot_left_x y z, foot_right_x y z (m, world, lowest point of each foot sphere)
 //   gait_flags Vector<4>   phase_left, phase_right ([0, 1)), contact_left, contact_right (planned, 0/1)
+//   com     Vector<3>   com_x y z (m, world, the robot's true CoM, without props)
+//   cart    Vector<4>   cart_x y z (m, world, the rope end on the cart), rope_tension (N)
+//   box     Vector<1>   box_attached (0/1)
 #include <string>
 
 #include "systems/controllers/controller_types.h"
@@ -33,6 +36,9 @@ class WalkTelemetry final : public System {
   OutputPort<Eigen::Matrix<double, 6, 1>> grf() const { return grf_; }
   OutputPort<Eigen::Vector3d> com_des() const { return com_des_; }
   OutputPort<Eigen::Vector4d> gait_flags() const { return gait_out_; }
+  OutputPort<Eigen::Vector3d> com() const { return com_; }
+  OutputPort<Eigen::Vector4d> cart() const { return cart_; }
+  OutputPort<Eigen::Matrix<double, 1, 1>> box() const { return box_; }
 
  private:
   void CalcBase(const Context& c, Eigen::Matrix<double, 9, 1>* out) const;
@@ -41,8 +47,14 @@ class WalkTelemetry final : public System {
   void CalcComDes(const Context& c, Eigen::Vector3d* out) const { *out = c.input(body_).com; }
   void CalcGait(const Context& c, Eigen::Vector4d* out) const;
   void CalcFeet(const Context& c, Eigen::Matrix<double, 6, 1>* out) const;
+  void CalcCom(const Context& c, Eigen::Vector3d* out) const { *out = c.input(plant_state_).state->com_position; }
+  void CalcCart(const Context& c, Eigen::Vector4d* out) const;
+  void CalcBox(const Context& c, Eigen::Matrix<double, 1, 1>* out) const { (*out)[0] = c.input(plant_state_).state->box_attached; }
   InputPort<PlantStateView> plant_state_;
   OutputPort<Eigen::Matrix<double, 6, 1>> feet_;
+  OutputPort<Eigen::Vector3d> com_;
+  OutputPort<Eigen::Vector4d> cart_;
+  OutputPort<Eigen::Matrix<double, 1, 1>> box_;
 
   InputPort<RobotState> state_;
   InputPort<ContactTruth> contact_;

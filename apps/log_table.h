@@ -1,0 +1,28 @@
+#pragma once
+// LogTable: a log.csv read back (the format LogSink::WriteCsv writes): one header row whose
+// cells are `name [unit]` or `name`, then one row of numbers per sample; columns in file order.
+// Read throws InputError naming the file and line for a missing file, an empty file, a row
+// with the wrong number of cells or a cell that is not a number ("nan" and "inf" are numbers).
+#include <string>
+#include <vector>
+
+namespace braver {
+
+class LogTable {
+ public:
+  static LogTable Read(const std::string& path);
+
+  const std::vector<std::string>& names() const { return names_; }
+  const std::vector<std::string>& units() const { return units_; }  // "" for unitless columns
+  // columns()[c][r]: column c (file order), row r.
+  const std::vector<std::vector<double>>& columns() const { return columns_; }
+  std::size_t rows() const { return columns_.empty() ? 0 : columns_[0].size(); }
+  // The index of column `name`, or -1.
+  int Find(const std::string& name) const;
+
+ private:
+  std::vector<std::string> names_, units_;
+  std::vector<std::vector<double>> columns_;
+};
+
+}  // namespace braver

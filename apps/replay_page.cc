@@ -1,0 +1,126 @@
+#include "apps/replay_page.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "apps/base64.h"
+#include "apps/log_table.h"
+#include "apps/replay_template.h"
+#include "systems/framework/data_path.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+std::string ReadText(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read " + what + " '" + path + "': the file does not exist or is not readable");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A JSON string literal; '<' as \u003c so that no "</script" can end the page's data block.
+std::string JsonString(const std::string& s) {
+  std::string o = "\"";
+  for (const unsigned char c : s) {
+    if (c == '"') o += "\\\"";
+    else if (c == '\\') o += "\\\\";
+    else if (c == '\n') o += "\\n";
+    else if (c == '<') o += "\\u003c";
+    else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += static_cast<char>(c);
+    }
+  }
+  return o + "\"";
+}
+
+bool FitsFloat(double x) {
+  const double a = std::fabs(x);
+  return !std::isfinite(x) || a == 0.0 ||
+         (a <= std::numeric_limits<float>::max() && a >= std::numeric_limits<float>::min());
+}
+
+std::string ColumnJson(const std::string& name, const std::string& unit, const std::vector<double>& v, bool time) {
+  std::string head = "{\"name\":" + JsonString(name) + ",\"unit\":" + JsonString(unit);
+  bool constant = !v.empty() && std::isfinite(v[0]) && !time;
+  bool fits = true;
+  for (const double x : v) {
+    constant = constant && std::memcmp(&x, &v[0], sizeof x) == 0;
+    fits = fits && FitsFloat(x);
+  }
+  if (constant) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v[0]);
+    return head + ",\"enc\":\"const\",\"value\":" + buf + "}";
+  }
+  if (time || !fits) return head + ",\"enc\":\"f64\",\"data\":\"" + Base64(v.data(), v.size() * sizeof(double)) + "\"}";
+  std::vector<float> f(v.begin(), v.end());
+  return head + ",\"enc\":\"f32\",\"data\":\"" + Base64(f.data(), f.size() * sizeof(float)) + "\"}";
+}
+
+}  // namespace
+
+void ReplayPage::AddRun(const std::string& folder, const std::string& name, const std::string& urdf_path) {
+  const std::string log_path = (std::filesystem::path(folder) / "log.csv").string();
+  if (!std::filesystem::is_regular_file(log_path))
+    throw InputError("no log in the run folder '" + folder + "': " + log_path +
+                     " does not exist; pass a folder written by braver run walk|drop|drag|box");
+  const LogTable log = LogTable::Read(log_path);
+  if (log.Find("t") != 0) throw InputError("the log '" + log_path + "' does not start with the time column 't [s]'");
+  const std::string urdf = ReadText(urdf_path.empty() ? DataPath("plants/models/braver.urdf") : urdf_path, "the URDF");
+  const std::string summary_path = (std::filesystem::path(folder) / "summary.json").string();
+  const bool has_summary = std::filesystem::is_regular_file(summary_path);
+
+  std::string j = "{\"name\":" + JsonString(name) + ",\"folder\":" + JsonString(folder) + ",\"urdf\":" + JsonString(urdf) +
+                  ",\"summary\":" + (has_summary ? JsonString(ReadText(summary_path, "the summary")) : "null") +
+                  ",\"rows\":" + std::to_string(log.rows()) + ",\"columns\":[";
+  for (std::size_t c = 0; c < log.names().size(); ++c)
+    j += (c ? "," : "") + ColumnJson(log.names()[c], log.units()[c], log.columns()[c], c == 0);
+  runs_.push_back(j + "]}");
+}
+
+std::string ReplayPage::Html() const {
+  if (runs_.empty()) throw InputError("the replay page has no run: add a run folder");
+  std::string data = "{\"runs\":[";
+  for (std::size_t i = 0; i < runs_.size(); ++i) data += (i ? "," : "") + runs_[i];
+  data += "]}";
+  std::string html = ReplayTemplate();
+  const std::size_t at = html.find(kReplayDataPlaceholder);
+  if (at == std::string::npos) throw std::logic_error("the replay template has no data placeholder");
+  html.replace(at, std::strlen(kReplayDataPlaceholder), data);
+  return html;
+}
+
+void ReplayPage::Write(const std::string& path) const {
+  const std::string html = Html();
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError("cannot write the replay page '" + path + "': check that its folder exists and is writable");
+  out << html;
+  if (!out) throw InputError("could not write all of the replay page '" + path + "' (disk full?)");
+}
+
+std::string ReplayPage::RunName(const std::string& folder) {
+  const std::filesystem::path p = std::filesystem::path(folder).lexically_normal();
+  const std::string name = p.has_filename() ? p.filename().string() : p.parent_path().filename().string();
+  return name.empty() || name == "." ? "run" : name;
+}
+
+std::string ReplayPage::WriteForRun(const std::string& folder, const std::string& urdf_path) {
+  ReplayPage page;
+  page.AddRun(folder, RunName(folder), urdf_path);
+  const std::string path = (std::filesystem::path(folder) / "replay.html").string();
+  page.Write(path);
+  return path;
+}
+
+}  // namespace braver

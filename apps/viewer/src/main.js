@@ -1,0 +1,125 @@
+// The replay page: reads the embedded runs, builds the scene, the timeline, the plots and the
+// summary, and runs the self-check. One animation loop renders the scene when the time or the
+// camera changed.
+import uplotCss from 'uplot/dist/uPlot.min.css';
+import { captureErrors, hashOptions, recordError, writeCheck } from './self_check.js';
+import { readRuns } from './run_data.js';
+import { Stage } from './stage.js';
+import { RunScene } from './run_scene.js';
+import { Timeline, disturbanceWindows } from './timeline.js';
+import { Plots } from './plots.js';
+import { renderSummary } from './summary_table.js';
+import { missingColumns, observerNames } from './column_sets.js';
+import * as THREE from 'three';
+
+captureErrors();
+const RUN_SPACING_M = 0.6;  // lateral display offset between the robots of compared runs
+
+function showProblems(lines, fatal) {
+  const el = document.getElementById('braver-errors');
+  el.hidden = lines.length === 0;
+  el.className = fatal ? 'fatal' : 'warning';
+  el.innerHTML = lines.map((l) => `<div>${l.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c])}</div>`).join('');
+}
+
+function main() {
+  const style = document.createElement('style');
+  style.textContent = uplotCss;
+  document.head.appendChild(style);
+  const options = hashOptions();
+  let runs;
+  try {
+    runs = readRuns(document);
+  } catch (e) {
+    showProblems([`cannot read the run data: ${e.message}`], true);
+    writeCheck({ ok: false, fatal: e.message });
+    return;
+  }
+  document.getElementById('title').textContent = `braver replay: ${runs.map((r) => r.folder).join(', ')}`;
+
+  const stage = new Stage(document.getElementById('scene'));
+  const scenes = runs.map((r, i) => new RunScene(stage.scene, r, i * RUN_SPACING_M));
+  const problems = [];
+  runs.forEach((r, i) => {
+    for (const m of missingColumns(r, scenes[i].robot.jointNames))
+      problems.push(`${r.folder}/log.csv lacks ${m.missing.join(', ')}: ${m.what} cannot be shown (the rest of the page can)`);
+  });
+  for (const r of runs) if (r.summaryError) problems.push(r.summaryError);
+  showProblems(problems, false);
+  if (runs.length > 1)
+    document.getElementById('runs').textContent = runs.map((r, i) => `${r.name}: robot ${i + 1} from the left`).join('; ');
+
+  const legend = document.getElementById('legend');
+  legend.innerHTML = scenes[0].legend().map((l) => `<div><span style="background:${l.color}"></span>${l.label}</div>`).join('');
+
+  let dirty = true;
+  const plots = new Plots(document.getElementById('plots'), document.getElementById('picker'), runs, (t) => timeline.seek(t));
+  const follow = new THREE.Vector3();
+  const timeline = new Timeline(document.getElementById('timeline'), Math.min(...runs.map((r) => r.t[0] ?? 0)),
+    Math.max(...runs.map((r) => r.duration)), (t) => {
+      follow.set(0, 0, 0);
+      for (const s of scenes) { s.update(t); follow.add(s.torsoPosition()); }
+      follow.divideScalar(scenes.length);
+      stage.followTarget(follow);
+      plots.setTime(t);
+      dirty = true;
+    });
+  window.braverReplay = { stage, scenes, timeline, plots, runs };  // for the console and the benchmark
+  const marks = [];
+  runs.forEach((r) => {
+    for (const w of disturbanceWindows(r)) marks.push({ ...w, kind: 'disturbance', title: `${r.name}: disturbance ${w.start.toFixed(2)}-${w.end.toFixed(2)} s` });
+    if (r.summary && r.summary.fell)
+      marks.push({ start: r.summary.fall_time_s, end: r.summary.fall_time_s, kind: 'fall', title: `${r.name}: fell at ${r.summary.fall_time_s} s: ${r.summary.reason}` });
+  });
+  timeline.addMarks(marks);
+  const falls = marks.filter((m) => m.kind === 'fall').map((m) => m.title);
+  document.getElementById('falls').textContent = falls.join('; ');
+  renderSummary(document.getElementById('summary'), runs);
+  stage.controls.addEventListener('change', () => { dirty = true; });
+  window.addEventListener('resize', () => { dirty = true; });
+
+  // Self-check at the requested times, then the start time (#t=...) and auto-play (#play=1).
+  const checks = [];
+  for (const t of (options.check || '').split(',').filter((s) => s !== '').map(Number)) {
+    timeline.seek(t);
+    const s = scenes[0];
+    checks.push({ t, row: s.row, t_row: runs[0].t[s.row], ...s.robot.readBack(), external_arrows: scenes.map((x) => x.externalArrows()) });
+  }
+  timeline.seek(options.t !== undefined ? Number(options.t) : timeline.t0);
+  if (options.play === '1') timeline.toggle();
+
+  const result = {
+    ok: true,
+    runs: runs.map((r, i) => ({
+      name: r.name, folder: r.folder, rows: r.rows, columns: r.columns.size, joint_names: scenes[i].robot.jointNames,
+      observers: observerNames(r), missing: missingColumns(r, scenes[i].robot.jointNames),
+      footholds: scenes[i].footholds.marks.length, cart: !!scenes[i].props.cart, box: !!scenes[i].props.box,
+    })),
+    webgl: stage.webglOk(), plots: plots.describe(), problems, marks: marks.map((m) => m.title), checks,
+  };
+  let frames = 0, benchStart = null;
+  const benchSeconds = options.bench ? Number(options.bench) : 0;
+  function frame(now) {
+    timeline.frame(now);
+    if (dirty) { stage.render(); dirty = false; ++frames; }
+    if (result.load_ms === undefined) {
+      result.load_ms = performance.now();
+      writeCheck(result);
+      if (benchSeconds > 0) { timeline.toggle(); benchStart = now; frames = 0; }
+    } else if (benchStart !== null && now - benchStart >= benchSeconds * 1000) {
+      result.bench = { seconds: (now - benchStart) / 1000, frames, fps: frames / ((now - benchStart) / 1000) };
+      benchStart = null;
+      writeCheck(result);
+    }
+    requestAnimationFrame(frame);
+  }
+  requestAnimationFrame(frame);
+}
+
+try {
+  main();
+} catch (e) {
+  recordError(`replay page: ${e.stack || e}`);
+  showProblems([`the replay page failed: ${e.message}`], true);
+  writeCheck({ ok: false, fatal: String(e.message) });
+}

@@ -1,0 +1,51 @@
+// LogTable against hand-written CSV text.
+#include "apps/log_table.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "systems/framework/input_error.h"
+
+namespace braver {
+namespace {
+
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/log_table_" + name + ".csv";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(LogTable, ReadsNamesUnitsAndColumns) {
+  const LogTable t = LogTable::Read(Write("ok", "t [s],base_x [m],contact_left,tau [N m]\n0,1.5,1,-2e-3\n0.002,nan,0,inf\n"));
+  EXPECT_EQ(t.names(), (std::vector<std::string>{"t", "base_x", "contact_left", "tau"}));
+  EXPECT_EQ(t.units(), (std::vector<std::string>{"s", "m", "", "N m"}));
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.columns()[0][1], 0.002);
+  EXPECT_EQ(t.columns()[3][0], -0.002);
+  EXPECT_TRUE(std::isnan(t.columns()[1][1]));
+  EXPECT_TRUE(std::isinf(t.columns()[3][1]));
+  EXPECT_EQ(t.Find("contact_left"), 2);
+  EXPECT_EQ(t.Find("nope"), -1);
+}
+
+TEST(LogTable, BadFilesAreErrorsNamingFileAndLine) {
+  const auto message = [](const std::string& path) {
+    try {
+      LogTable::Read(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(message("/nonexistent/log.csv"), testing::HasSubstr("cannot read the log '/nonexistent/log.csv'"));
+  EXPECT_THAT(message(Write("empty", "")), testing::HasSubstr("is empty"));
+  EXPECT_THAT(message(Write("short", "t [s],x\n0,1\n0.1\n")), testing::HasSubstr("line 3: 1 cells for 2 header columns"));
+  EXPECT_THAT(message(Write("text", "t [s],x\n0,1x\n")), testing::HasSubstr("line 2, column 'x': '1x' is not a number"));
+}
+
+}  // namespace
+}  // namespace braver
