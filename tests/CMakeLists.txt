@@ -55,6 +55,11 @@ if(BRAVER_BENCHMARKS)
     set_target_properties(${stem} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/bench)
   endforeach()
   add_dependencies(bench_sweeps braver)  # it runs the executable
+  # The replay page's benchmark is a node script (playwright-core driving headless Chromium):
+  # build/tests/bench/bench_viewer runs it, so `./braver bench viewer` finds it like the others.
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bench/bench_viewer
+       "#!/bin/sh\nexec node ${CMAKE_CURRENT_SOURCE_DIR}/bench/replay_page.mjs ${CMAKE_BINARY_DIR}/apps/braver \"$@\"\n")
+  file(CHMOD ${CMAKE_CURRENT_BINARY_DIR}/bench/bench_viewer PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endif()
 
 # The install and an external project using it (tests/install/install_test.cmake).

@@ -27,9 +27,13 @@ function main() {
   style.textContent = uplotCss;
   document.head.appendChild(style);
   const options = hashOptions();
+  const phases = {};
+  let mark = performance.now();
+  const phase = (name) => { const now = performance.now(); phases[name] = now - mark; mark = now; };
   let runs;
   try {
     runs = readRuns(document);
+    phase('decode_ms');
   } catch (e) {
     showProblems([`cannot read the run data: ${e.message}`], true);
     writeCheck({ ok: false, fatal: e.message });
@@ -39,6 +43,7 @@ function main() {
 
   const stage = new Stage(document.getElementById('scene'));
   const scenes = runs.map((r, i) => new RunScene(stage.scene, r, i * RUN_SPACING_M));
+  phase('scene_ms');
   const problems = [];
   runs.forEach((r, i) => {
     for (const m of missingColumns(r, scenes[i].robot.jointNames))
@@ -54,6 +59,7 @@ function main() {
 
   let dirty = true;
   const plots = new Plots(document.getElementById('plots'), document.getElementById('picker'), runs, (t) => timeline.seek(t));
+  phase('plots_ms');
   const follow = new THREE.Vector3();
   const timeline = new Timeline(document.getElementById('timeline'), Math.min(...runs.map((r) => r.t[0] ?? 0)),
     Math.max(...runs.map((r) => r.duration)), (t) => {
@@ -95,19 +101,29 @@ function main() {
       observers: observerNames(r), missing: missingColumns(r, scenes[i].robot.jointNames),
       footholds: scenes[i].footholds.marks.length, cart: !!scenes[i].props.cart, box: !!scenes[i].props.box,
     })),
-    webgl: stage.webglOk(), plots: plots.describe(), problems, marks: marks.map((m) => m.title), checks,
+    webgl: stage.webglOk(), plots: plots.describe(), problems, marks: marks.map((m) => m.title), checks, phases,
   };
-  let frames = 0, benchStart = null;
+  phase('rest_ms');
+  let frames = 0, benchStart = null, renderMs = 0;
   const benchSeconds = options.bench ? Number(options.bench) : 0;
   function frame(now) {
     timeline.frame(now);
-    if (dirty) { stage.render(); dirty = false; ++frames; }
+    if (dirty) {
+      const r0 = performance.now();
+      stage.render();
+      renderMs += performance.now() - r0;
+      dirty = false;
+      ++frames;
+    }
     if (result.load_ms === undefined) {
       result.load_ms = performance.now();
+      phases.first_render_ms = renderMs;
       writeCheck(result);
-      if (benchSeconds > 0) { timeline.toggle(); benchStart = now; frames = 0; }
+      if (benchSeconds > 0) timeline.toggle();  // 1 s of warm-up (shaders compile as arrows appear), then counted
+    } else if (benchSeconds > 0 && benchStart === null && result.bench === undefined && now - result.load_ms >= 1000) {
+      benchStart = now; frames = 0; renderMs = 0;
     } else if (benchStart !== null && now - benchStart >= benchSeconds * 1000) {
-      result.bench = { seconds: (now - benchStart) / 1000, frames, fps: frames / ((now - benchStart) / 1000) };
+      result.bench = { seconds: (now - benchStart) / 1000, frames, fps: frames / ((now - benchStart) / 1000), render_ms_per_frame: renderMs / Math.max(1, frames) };
       benchStart = null;
       writeCheck(result);
     }

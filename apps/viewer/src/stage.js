@@ -1,42 +1,57 @@
 // The 3D stage: renderer (WebGL, shadows), world-frame scene (z up, x forward, y left, metres),
-// ground plane with a 0.1 m grid, lights, and a camera that follows a target (the torso)
+// ground plane (200 m square) with a 0.1 m grid, lights, and a camera that follows a target (the torso)
 // while the user orbits it (OrbitControls: drag to rotate, wheel to zoom, right-drag to pan).
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
-// Lines in the plane z = 0 every `step` m out to +-`half` m; every tenth line darker. Each line
-// is drawn as 0.5 m pieces: SwiftShader (headless Chromium) drops a whole line that reaches
-// behind the camera instead of clipping it.
-function groundGrid(half, step) {
-  const minor = [], major = [];
-  const n = Math.round(half / step), piece = 0.5;
-  for (let i = -n; i <= n; ++i) {
-    const k = i * step, target = i % 10 === 0 ? major : minor;
-    for (let a = -half; a < half - 1e-9; a += piece)
-      target.push(a, k, 0, a + piece, k, 0, k, a, 0, k, a + piece, 0);
+// The ground's grid as a texture (one quad, cheap to fill even in a software renderer): a
+// 1 m tile with a line every 0.1 m and a darker one on the metre, repeated over the plane.
+function gridTexture() {
+  const n = 512, c = document.createElement('canvas');
+  c.width = c.height = n;
+  const g = c.getContext('2d');
+  g.fillStyle = '#d9dde3';
+  g.fillRect(0, 0, n, n);
+  for (let i = 0; i < 10; ++i) {
+    const x = (i * n) / 10;
+    g.fillStyle = i === 0 ? '#7d8691' : '#b0b6be';
+    const w = i === 0 ? 6 : 3;
+    g.fillRect(x, 0, w, n);
+    g.fillRect(0, x, n, w);
   }
-  const group = new THREE.Group();
-  for (const [points, color] of [[minor, 0xb0b6be], [major, 0x7d8691]]) {
-    const g = new THREE.BufferGeometry();
-    g.setAttribute('position', new THREE.Float32BufferAttribute(points, 3));
-    group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color })));
-  }
-  group.position.z = 0.0005;
-  return group;
+  const t = new THREE.CanvasTexture(c);
+  t.wrapS = t.wrapT = THREE.RepeatWrapping;
+  t.colorSpace = THREE.SRGBColorSpace;
+  return t;
+}
+
+// True when WebGL runs in a software renderer (SwiftShader, llvmpipe; headless Chromium): the
+// stage then renders without antialiasing (MSAA), with hard shadows and without fog, which cost
+// most of a frame there (measured: 4.5 -> ~20 frames/s on a loaded 2-core machine).
+function softwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return true;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  const lose = gl.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
 }
 
 export class Stage {
   constructor(container) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true });
+    this.software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software });
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.shadowMap.enabled = true;
-    this.renderer.shadowMap.type = THREE.PCFShadowMap;
+    // A software renderer spends most of a frame on per-pixel work: hard shadows and no fog there.
+    this.renderer.shadowMap.type = this.software ? THREE.BasicShadowMap : THREE.PCFShadowMap;
     container.appendChild(this.renderer.domElement);
 
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xeef1f5);
-    this.scene.fog = new THREE.Fog(0xeef1f5, 4, 12);
+    if (!this.software) this.scene.fog = new THREE.Fog(0xeef1f5, 4, 12);
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(-0.9, -1.3, 0.75);
@@ -45,16 +60,17 @@ export class Stage {
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
     this.sun.position.set(1.5, -1.0, 3.0);
     this.sun.castShadow = true;
-    this.sun.shadow.mapSize.set(2048, 2048);
+    this.sun.shadow.mapSize.set(1024, 1024);
     const s = this.sun.shadow.camera;
     s.left = -1.5; s.right = 1.5; s.top = 1.5; s.bottom = -1.5; s.near = 0.1; s.far = 10;
     this.scene.add(this.sun, this.sun.target);
 
-    const ground = new THREE.Mesh(new THREE.PlaneGeometry(200, 200), new THREE.MeshLambertMaterial({ color: 0xd9dde3 }));
+    const size = 200;  // m
+    const grid = gridTexture();
+    grid.repeat.set(size, size);
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(size, size), new THREE.MeshLambertMaterial({ map: grid }));
     ground.receiveShadow = true;
     this.scene.add(ground);
-    this.grid = groundGrid(10, 0.1);
-    this.scene.add(this.grid);
 
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.set(0, 0, 0.35);
@@ -80,7 +96,6 @@ export class Stage {
     this.controls.target.add(d);
     this.sun.target.position.set(p.x, p.y, 0);
     this.sun.position.set(p.x + 1.5, p.y - 1.0, 3.0);
-    this.grid.position.set(Math.round(p.x), Math.round(p.y), 0.0005);  // whole metres: the lines stay on the world grid
   }
 
   render() {
