@@ -6,13 +6,18 @@ import * as THREE from 'three';
 export const ARROW_MIN_N = 0.2;
 
 export class ForceArrow {
-  constructor(scene, color, metresPerNewton, label) {
+  // onTop: drawn over everything (no depth test), so an arrow inside the torso stays visible.
+  constructor(scene, color, metresPerNewton, label, onTop = false) {
     this.label = label;
     this.color = color;
     this.scale = metresPerNewton;
     this.helper = new THREE.ArrowHelper(new THREE.Vector3(0, 0, 1), new THREE.Vector3(), 0.1, color, 0.04, 0.025);
     this.helper.line.material.linewidth = 2;
     this.helper.visible = false;
+    if (onTop) {
+      for (const m of [this.helper.line.material, this.helper.cone.material]) m.depthTest = false;
+      this.helper.renderOrder = 10;
+    }
     this.magnitude = 0;
     scene.add(this.helper);
   }

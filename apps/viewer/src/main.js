@@ -13,7 +13,7 @@ import { missingColumns, observerNames } from './column_sets.js';
 import * as THREE from 'three';
 
 captureErrors();
-const RUN_SPACING_M = 0.6;  // lateral display offset between the robots of compared runs
+const RUN_SPACING_M = 0.6;  // display offset along world +y (left) between the robots of compared runs
 
 function showProblems(lines, fatal) {
   const el = document.getElementById('braver-errors');
@@ -42,7 +42,8 @@ function main() {
   document.getElementById('title').textContent = `braver replay: ${runs.map((r) => r.folder).join(', ')}`;
 
   const stage = new Stage(document.getElementById('scene'));
-  const scenes = runs.map((r, i) => new RunScene(stage.scene, r, i * RUN_SPACING_M));
+  const scenes = runs.map((r, i) => new RunScene(stage.scene, r, i * RUN_SPACING_M, runs.length > 1));
+  if (runs.length > 1) stage.camera.position.multiplyScalar(1 + 0.4 * (runs.length - 1));
   phase('scene_ms');
   const problems = [];
   runs.forEach((r, i) => {
@@ -52,7 +53,7 @@ function main() {
   for (const r of runs) if (r.summaryError) problems.push(r.summaryError);
   showProblems(problems, false);
   if (runs.length > 1)
-    document.getElementById('runs').textContent = runs.map((r, i) => `${r.name}: robot ${i + 1} from the left`).join('; ');
+    document.getElementById('runs').textContent = `robots shifted along world y (left) by ${RUN_SPACING_M} m per run: ` + runs.map((r, i) => `${r.name} +${(i * RUN_SPACING_M).toFixed(1)} m`).join(', ');
 
   const legend = document.getElementById('legend');
   legend.innerHTML = scenes[0].legend().map((l) => `<div><span style="background:${l.color}"></span>${l.label}</div>`).join('');
