@@ -1,7 +1,7 @@
 #pragma once
 // ReplayPage: writes the replay page of one or more run folders, a single self-contained HTML
 // file (opens by double-click from file://, offline): the page template with the esbuild bundle
-// of apps/viewer (three.js scene, timeline, uPlot plots; see apps/viewer/README) and, per run,
+// of apps/viewer (three.js scene, timeline, uPlot plots; README.md, "The replay page") and, per run,
 // the data the page shows:
 //   - the URDF text the run used (the 3D robot is built from it);
 //   - summary.json as text (shown as a table; optional);

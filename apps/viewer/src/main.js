@@ -107,8 +107,20 @@ function main() {
   phase('rest_ms');
   let frames = 0, benchStart = null, renderMs = 0;
   const benchSeconds = options.bench ? Number(options.bench) : 0;
+  // Adaptive resolution: while playing, half resolution once frames average over 40 ms (the
+  // interval's running mean); full resolution again when paused.
+  let lastNow = null, meanInterval = 16;
   function frame(now) {
     timeline.frame(now);
+    if (timeline.playing && lastNow !== null) {
+      meanInterval = 0.8 * meanInterval + 0.2 * (now - lastNow);
+      if (meanInterval > 40 && stage.scale === 1) { stage.setScale(0.5); dirty = true; }
+    } else if (!timeline.playing && stage.scale !== 1) {
+      stage.setScale(1);
+      meanInterval = 16;
+      dirty = true;
+    }
+    lastNow = now;
     if (dirty) {
       const r0 = performance.now();
       stage.render();
@@ -124,7 +136,7 @@ function main() {
     } else if (benchSeconds > 0 && benchStart === null && result.bench === undefined && now - result.load_ms >= 1000) {
       benchStart = now; frames = 0; renderMs = 0;
     } else if (benchStart !== null && now - benchStart >= benchSeconds * 1000) {
-      result.bench = { seconds: (now - benchStart) / 1000, frames, fps: frames / ((now - benchStart) / 1000), render_ms_per_frame: renderMs / Math.max(1, frames) };
+      result.bench = { seconds: (now - benchStart) / 1000, frames, fps: frames / ((now - benchStart) / 1000), render_ms_per_frame: renderMs / Math.max(1, frames), resolution_scale: stage.scale };
       benchStart = null;
       writeCheck(result);
     }

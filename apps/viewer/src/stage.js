@@ -43,6 +43,7 @@ export class Stage {
     this.container = container;
     this.software = softwareRenderer();
     this.renderer = new THREE.WebGLRenderer({ antialias: !this.software });
+    this.scale = 1;
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
     this.renderer.shadowMap.enabled = true;
     // A software renderer spends most of a frame on per-pixel work: hard shadows and no fog there.
@@ -78,6 +79,15 @@ export class Stage {
     this.follow = new THREE.Vector3(0, 0, 0.35);
     this.resize();
     window.addEventListener('resize', () => this.resize());
+  }
+
+  // Resolution scale of the canvas (1: full). Playback lowers it when frames come too slowly
+  // (a software renderer is bound by the number of pixels); a pause restores it.
+  setScale(scale) {
+    if (scale === this.scale) return;
+    this.scale = scale;
+    this.renderer.setPixelRatio((window.devicePixelRatio || 1) * scale);
+    this.resize();
   }
 
   resize() {
