@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -234,6 +235,42 @@ TEST_F(ReplayPageTest, DragRunShowsTheCartAndThreeObserversArrows) {
     EXPECT_GT(a["newtons"].as<double>(), 1.0) << a["name"];
   }
   EXPECT_THAT(arrows, testing::UnorderedElementsAre("true", "proposed", "gm10", "gm100"));
+}
+
+// A 300 N lateral push from 0.6 s for 0.2 s topples the robot (summary.json: fell, fall_time_s,
+// reason): the timeline marks the push from the dist_* columns and the fall with its reason.
+TEST_F(ReplayPageTest, TimelineMarksTheDisturbanceWindowAndTheFall) {
+  EXPECT_EQ(RunBraver({"run", "walk", "--duration", "1.5", "--out", Dir("fall"), "--disturbance",
+                       "force:y:pulse:amp=300:start=0.6:duration=0.2"}),
+            3);
+  std::ifstream in(Dir("fall") + "/summary.json");
+  const YAML::Node summary = YAML::Load(in);
+  ASSERT_TRUE(summary["fell"].as<bool>());
+  const ChromiumRun r = DumpDom(FileUrl(Dir("fall") + "/replay.html"));
+  const YAML::Node c = Check(r);
+  ASSERT_TRUE(c["ok"].as<bool>());
+  const auto marks = c["marks"].as<std::vector<std::string>>();
+  char fall[64];
+  std::snprintf(fall, sizeof fall, "fall: fell at %g s: ", summary["fall_time_s"].as<double>());
+  EXPECT_THAT(marks, testing::Contains(testing::StartsWith("fall: disturbance 0.60-")));
+  EXPECT_THAT(marks, testing::Contains(std::string(fall) + summary["reason"].as<std::string>()));
+  EXPECT_THAT(ElementText(r.out, "falls"), testing::HasSubstr(summary["reason"].as<std::string>()));
+}
+
+// The drop scenario writes its page too; its log has no foot or estimate columns, and the page
+// shows it without errors.
+TEST_F(ReplayPageTest, DropRunWritesAWorkingPage) {
+  ASSERT_EQ(RunBraver({"run", "drop", "--duration", "0.5", "--out", Dir("drop")}), 0);
+  const ChromiumRun r = DumpDom(FileUrl(Dir("drop") + "/replay.html", "check=0.4"));
+  const YAML::Node c = Check(r);
+  ASSERT_TRUE(c["ok"].as<bool>());
+  EXPECT_EQ(c["runs"][0]["rows"].as<std::size_t>(), CsvDataLines(Dir("drop") + "/log.csv"));
+  EXPECT_EQ(c["runs"][0]["missing"].size(), 0u);
+  EXPECT_TRUE(c["webgl"].as<bool>());
+  EXPECT_EQ(c["errors"].size(), 0u) << YAML::Dump(c["errors"]);
+  const LogTable log = LogTable::Read(Dir("drop") + "/log.csv");
+  const std::size_t row = c["checks"][0]["row"].as<std::size_t>();
+  EXPECT_NEAR(c["checks"][0]["base"][2].as<double>(), log.columns()[log.Find("base_z")][row], 1e-6 * 0.4);
 }
 
 TEST(ReplayPage, AFolderWithoutALogIsAnErrorNamingTheFile) {
