@@ -8,6 +8,7 @@
 // ("name [unit]"); time is the column "t" (s).
 
 function decodeBase64(text) {
+  if (typeof Uint8Array.fromBase64 === 'function') return Uint8Array.fromBase64(text).buffer;  // native (Chromium 140+)
   const bin = atob(text);
   const bytes = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; ++i) bytes[i] = bin.charCodeAt(i);
