@@ -131,13 +131,14 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   CLI::App app("The paper reproduced in one command: every experiment of Sec. IV and V, then DIR/report.html and "
                "DIR/report.md with the paper's figures beside ours and a verdict per claim.",
                "reproduce");
-  std::string out = "out/reproduce", extra;
+  std::string out = "out/reproduce", extra = "lowlag";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quick = false;
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--jobs", jobs, "parts run at once (default: the number of cores)")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--quick", quick, "shorter runs and fewer seeds: checks the whole pipeline in seconds (not the results)");
-  app.add_option("--extra-observers", extra, "observers beyond the paper's to run beside them in every estimator comparison");
+  app.add_option("--extra-observers", extra, "observers beyond the paper's to run beside them in every estimator comparison "
+                 "(\"\" for none)")->capture_default_str();
   std::string push_map;
   app.add_option("--push-map", push_map, "a push map computed before by `braver sweep push-map --out DIR` to embed instead of the "
                  "coarse one (at most 64 walks) this command computes");

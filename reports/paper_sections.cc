@@ -243,6 +243,10 @@ Section DragSection(const Metrics& m, const PaperResults& paper) {
   const bool close = std::abs(ours_gm - pg) <= 0.5 * pg && std::abs(ours_p - pp) <= 0.5 * pp;
   mag.verdict = close ? Verdict::kHolds : Verdict::kOrderingOnly;
   s.rows.push_back(mag);
+  for (const auto& v : Split(m.Text("variants")))
+    if (v != "off" && v != "proposed" && Cutoff(v) < 0)
+      s.reasons.push_back("Beyond the paper: compensation by " + v + " gives a pitch RMS of " +
+                          Fmt("%.4f", m.Get("pitch_rms_deg_" + v)) + " deg" + (m.Get("fell_" + v) ? " and falls" : "") + ".");
   if (!close)
     s.reasons.push_back("The simulated cart's pull is the rope's tension on a cart with a fixed friction coefficient "
                         "(true mean f_x " + Fmt("%.2f", m.Get("true_mean_f_x_proposed")) + " N, tau_y " +
@@ -266,6 +270,10 @@ Section BoxSection(const Metrics& m, const PaperResults& paper) {
   on.ours = m.Get("fell_proposed") ? "falls" : "walks (pitch RMS " + Fmt("%.3f", m.Get("pitch_rms_deg_proposed")) + " deg)";
   on.verdict = m.Get("fell_proposed") ? Verdict::kDoesNotHold : Verdict::kHolds;
   s.rows.push_back(on);
+  for (const auto& v : Split(m.Text("variants")))
+    if (v != "off" && v != "proposed" && Cutoff(v) < 0)
+      s.reasons.push_back("Beyond the paper: compensation by " + v + " gives a pitch RMS of " +
+                          Fmt("%.4f", m.Get("pitch_rms_deg_" + v)) + " deg" + (m.Get("fell_" + v) ? " and falls" : "") + ".");
   if (!m.Get("fell_off"))
     s.reasons.push_back("Our controller carries the " + Fmt("%.0f", paper.fig10_load_kg) +
                         " kg box without compensation: pitch RMS off " + Fmt("%.3f", m.Get("pitch_rms_deg_off")) +

@@ -112,8 +112,10 @@ def fig7(runs, out):
 
 
 def load_figure(runs, out, part, name, title, rows):
-    variants = [v for v in sorted(os.listdir(os.path.join(runs, part))) if v.startswith("gm")] + ["proposed"] \
-        if os.path.isdir(os.path.join(runs, part)) else []
+    folder = os.path.join(runs, part)
+    found = sorted(os.listdir(folder)) if os.path.isdir(folder) else []
+    variants = [v for v in found if v.startswith("gm")] + (["proposed"] if found else []) + \
+        [v for v in found if v not in ("off", "proposed") and not v.startswith("gm") and os.path.isdir(os.path.join(folder, v))]
     paths = [log_of(runs, os.path.join(part, v)) for v in variants]
     if not variants or None in paths:
         return
@@ -134,7 +136,7 @@ def load_figure(runs, out, part, name, title, rows):
             ax.grid(alpha=0.3)
             ax.tick_params(labelsize=7)
             ax.legend(fontsize=7, loc="upper right")
-        axes[0][j].set_title(f"({'ab'[j]}) compensation by {v}", fontsize=9)
+        axes[0][j].set_title(f"({'abcd'[j]}) compensation by {v}", fontsize=9)
         axes[-1][j].set_xlabel("t (s)")
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
