@@ -74,7 +74,15 @@ Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
   if (kinds != 1) c.Fail(a, "axis '" + x.name + "' needs exactly one of: values: [...], from/to/count, seeds");
   if (a["values"]) {
     if (!a["values"].IsSequence() || a["values"].size() == 0) c.Fail(a["values"], "axis '" + x.name + "': values must be a non-empty list");
-    for (const auto& v : a["values"]) x.values.push_back(Scalar(c, v, "axis '" + x.name + "': each value"));
+    for (const auto& v : a["values"]) {
+      if (!x.config.empty() && v.IsSequence()) {  // a vector-valued config key, e.g. trunk.kp_com: [0, 0, 300]
+        YAML::Emitter e;
+        e << YAML::Flow << v;
+        x.values.push_back(e.c_str());
+      } else {
+        x.values.push_back(Scalar(c, v, "axis '" + x.name + "': each value"));
+      }
+    }
   } else if (a["seeds"]) {
     const YAML::Node s = a["seeds"];
     long first = 1;

@@ -10,7 +10,8 @@
 //     - {name: start, from: 3.0, to: 3.35, count: 8}   #   from, to, count: evenly spaced, ends included
 //     - {flag: --speed, values: [0, 0.1]}              # a `run` flag: added as --speed VALUE
 //     - {config: foot_placement.k_v, values: [0.1, 0.12]}  # a controller-config key (walk): written
-//                                                      #   into the point's own config file
+//                                                      #   into the point's own config file; a
+//                                                      #   value may be a list: [[0, 0, 300], ...]
 //     - {flag: --seed, seeds: 4}                       #   seeds: N (1..N) or {first: F, count: N}
 //   zip: [[amp, start]]            # optional: axes that move together (same length); every other
 //                                  #   axis, and every zip group, is crossed with the rest

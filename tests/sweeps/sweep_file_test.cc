@@ -87,6 +87,9 @@ TEST(SweepFile, ConfigAxesBecomePointConfigAndTakeTheFixedConfigAsBase) {
   EXPECT_EQ(p.points[1].config[0].first, "foot_placement.k_v");
   EXPECT_EQ(p.points[1].config[0].second, "0.12");
   EXPECT_NE(p.points[0].key, p.points[1].key);  // the config value is part of the key
+  const SweepPlan v = SweepFile::Parse("scenario: walk\naxes:\n  - {config: trunk.kp_com, values: [[0, 0, 300], [0, 0, 400]]}\n", "t.yaml");
+  ASSERT_EQ(v.points.size(), 2u);
+  EXPECT_EQ(v.points[1].config[0].second, "[0, 0, 400]");  // a list value, written as YAML
 }
 
 TEST(SweepFile, StructuralErrorsNameTheFileLineAndEntry) {
