@@ -1,6 +1,7 @@
 // Sweep throughput and per-point overhead, with the real braver executable (build/apps/braver).
 //   BM_SweepWalks/jobs:N   a 16-point sweep of 1 s walks with the local pool, --jobs N; counter
-//                          points_per_s (the speed-up of --jobs 2 is the ratio of the two)
+//                          points_per_s (the speed-up of --jobs 2 is the ratio of the two) and
+//                          in_flight (mean number of points running at once)
 //   BM_Point/alone         one trivial point (`run drop --duration 0.01`) run directly
 //   BM_Point/<backend>     16 such points through `braver sweep --backend B` (one at a time for
 //                          local and parallel, chunks of 4 on Slurm); counter overhead_ms =
@@ -44,12 +45,18 @@ void BM_SweepWalks(benchmark::State& state) {
   const std::string d = Dir("walks");
   std::ofstream(d + "/walks.yaml") << "scenario: walk\nflags: {--duration: 1}\naxes:\n  - {flag: --speed, values: [0, 0.1]}\n"
                                       "  - {flag: --seed, seeds: 8}\n";
+  double busy = 0.0, wall = 0.0;
   for (auto _ : state) {
     fs::remove_all(d + "/out");
-    state.SetIterationTime(Seconds({Braver(), "sweep", d + "/walks.yaml", "--out", d + "/out", "--jobs",
-                                    std::to_string(state.range(0))}, state));
+    const double s = Seconds({Braver(), "sweep", d + "/walks.yaml", "--out", d + "/out", "--jobs", std::to_string(state.range(0))}, state);
+    state.SetIterationTime(s);
+    wall += s;
+    for (const auto& row : sweep_test::ReadResults(d + "/out")) busy += std::stod(row.at("point_wall_s"));
   }
   state.counters["points_per_s"] = benchmark::Counter(16.0 * state.iterations(), benchmark::Counter::kIsRate);
+  // Points running at once, on average (sum of the points' wall times over the sweep's): what
+  // the pool achieves whatever else the machine runs; the speed-up needs the cores free too.
+  state.counters["in_flight"] = busy / wall;
 }
 BENCHMARK(BM_SweepWalks)->ArgName("jobs")->Arg(1)->Arg(2)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
