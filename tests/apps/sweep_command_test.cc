@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <chrono>
 #include <set>
 #include <thread>
@@ -127,6 +130,41 @@ TEST(SweepCommand, FailuresAreRecordedAndRetriedOnRequest) {
   EXPECT_EQ(again.exit_status, 4);
   EXPECT_THAT(again.output, HasSubstr("4 points (3 run now, 1 already done)"));
   EXPECT_EQ(ReadFile(d + "/out/" + rows[1].at("run_dir") + "/outcome.json"), ok_outcome);
+}
+
+// The pid of the process whose command line holds `needle` (scanning /proc), 0 if none.
+pid_t FindProcess(const std::string& needle) {
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = ReadFile(e.path().string() + "/cmdline");
+    std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+    if (cmd.find(needle) != std::string::npos && cmd.find(" run walk ") != std::string::npos) return std::stoi(name);
+  }
+  return 0;
+}
+
+// A point process that dies of a signal (here SIGSEGV sent to it, as a crash would) is recorded
+// with the signal and does not stop the sweep.
+TEST(SweepCommand, ACrashedPointIsRecordedAndTheSweepGoesOn) {
+  const std::string d = Fresh("sweep_crash");
+  std::ofstream(d + "/c.yaml") << "scenario: walk\naxes:\n  - {flag: --duration, values: [600, 0.5]}\n";
+  ChildProcess sweep({Braver(), "sweep", d + "/c.yaml", "--out", d + "/out", "--jobs", "1", "--point-timeout", "120"},
+                     d + "/sweep.log", d + "/sweep.log");
+  pid_t victim = 0;
+  for (int i = 0; i < 1500 && victim == 0 && !sweep.Poll(); ++i) {  // up to 30 s for the 600 s walk to start
+    victim = FindProcess("--duration 600 --out " + d + "/out/runs/");
+    if (victim == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_GT(victim, 0) << ReadFile(d + "/sweep.log");
+  kill(victim, SIGSEGV);
+  const int st = sweep.Wait();
+  EXPECT_EQ(WEXITSTATUS(st), 4) << ReadFile(d + "/sweep.log");
+  const std::vector<Row> rows = ReadResults(d + "/out");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("status"), "failed");
+  EXPECT_THAT(rows[0].at("error"), HasSubstr("signal 11"));
+  EXPECT_EQ(rows[1].at("status"), "ok");  // the next point still ran
 }
 
 TEST(SweepCommand, BadSweepsExit2NamingThePointAndFlagAndRunNothing) {
