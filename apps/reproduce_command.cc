@@ -12,6 +12,7 @@
 
 #include "apps/cli.h"
 #include "apps/output_folder.h"
+#include "apps/sweep_command.h"  // BraverExecutable
 #include "apps/version.h"
 #include "reports/paper_sections.h"
 #include "reports/report_writer.h"
@@ -25,17 +26,6 @@ namespace braver {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The braver program the pool runs: $BRAVER_PROGRAM when set (a test binary that calls the
-// command in process points it at build/apps/braver), else this very program.
-std::string SelfExe() {
-  if (const char* p = std::getenv("BRAVER_PROGRAM"); p != nullptr && *p != '\0') return p;
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n <= 0) throw std::runtime_error("cannot find the running program (/proc/self/exe)");
-  buf[n] = '\0';
-  return buf;
-}
 
 // Runs `braver reproduce-part NAME --out runs/NAME [...]` for every part through the sweep's
 // local pool, `jobs` at a time, with the sweep's progress line on stderr; each part's stdout and
@@ -53,7 +43,7 @@ std::vector<std::string> RunJobs(const std::vector<PointJob>& pool_jobs, int job
 
 std::vector<std::string> RunParts(const std::vector<std::string>& parts, const std::string& runs, int jobs, bool quick,
                                   const std::string& extra) {
-  const std::string exe = SelfExe();
+  const std::string exe = BraverExecutable();
   std::vector<PointJob> pool_jobs;
   for (const auto& part : parts) {
     PointJob j;
@@ -75,7 +65,7 @@ std::vector<std::string> RunPushMap(const std::string& dir, int jobs, bool quick
   j.id = j.key = "push-map";
   j.run_dir = dir;
   PrepareOutputFolder(dir);
-  j.argv = {SelfExe(), "sweep", "push-map", "--out", dir, "--jobs", std::to_string(jobs)};
+  j.argv = {BraverExecutable(), "sweep", "push-map", "--out", dir, "--jobs", std::to_string(jobs)};
   const std::vector<std::string> grid =
       quick ? std::vector<std::string>{"--directions", "2", "--impulses", "3,8", "--phases", "1", "--after", "1.5"}
             : std::vector<std::string>{"--directions", "4", "--impulses", "4,6,8,10", "--phases", "4", "--after", "2"};

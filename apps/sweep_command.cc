@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -83,6 +84,7 @@ std::string ValidateRunArguments(const std::vector<std::string>& args) {
 }
 
 std::string BraverExecutable() {
+  if (const char* p = std::getenv("BRAVER_PROGRAM"); p != nullptr && *p != '\0') return p;
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw std::runtime_error("cannot find the running executable (/proc/self/exe): " + ec.message());

@@ -30,7 +30,8 @@ void AddSweepOptions(CLI::App& app, SweepCli* cli);
 
 // "" when `args` (`run SCENARIO ...`) parse as `braver run` would parse them, else the message.
 std::string ValidateRunArguments(const std::vector<std::string>& args);
-// The running executable (/proc/self/exe).
+// The braver program to start as a process: $BRAVER_PROGRAM when set (a test binary that calls a
+// command in process points it at build/apps/braver), else the running executable (/proc/self/exe).
 std::string BraverExecutable();
 std::unique_ptr<Backend> MakeBackend(const SweepCli& cli, const std::string& out_dir);
 
