@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -51,7 +52,7 @@ TEST(ViewCommand, ABadLogExits2NamingTheLine) {
   EXPECT_THAT(err, testing::HasSubstr("line 3, column 'x': 'oops' is not a number"));
 }
 
-// run drag's folder: the page of each variant, and `view` of the folder compares all three.
+// run drag's folder: the page of each variant, and `view` of the folder compares them all.
 TEST(ViewCommand, OnePageComparesTheVariantsOfADragRun) {
   fs::remove_all(Dir("drag"));
   ASSERT_EQ(RunBraver({"run", "drag", "--duration", "1.5", "--from", "0.5", "--out", Dir("drag")}), 0);
@@ -65,17 +66,22 @@ TEST(ViewCommand, OnePageComparesTheVariantsOfADragRun) {
   ASSERT_FALSE(r.timed_out);
   const YAML::Node c = YAML::Load(ElementText(r.out, "braver-check"));
   ASSERT_TRUE(c["ok"].as<bool>());
-  ASSERT_EQ(c["runs"].size(), 3u);
-  std::vector<std::string> names;
+  // One run per variant folder run drag wrote (off, gm10, proposed and any other), by name.
+  std::vector<std::string> variants, names;
+  for (const auto& e : fs::directory_iterator(Dir("drag")))
+    if (fs::is_regular_file(e.path() / "log.csv")) variants.push_back(e.path().filename().string());
+  std::sort(variants.begin(), variants.end());
+  EXPECT_THAT(variants, testing::IsSupersetOf({"gm10", "off", "proposed"}));
+  ASSERT_EQ(c["runs"].size(), variants.size());
   for (const auto& run : c["runs"]) {
     names.push_back(run["name"].as<std::string>());
     EXPECT_TRUE(run["cart"].as<bool>());
     EXPECT_EQ(run["rows"].as<int>(), 750);
   }
-  EXPECT_THAT(names, testing::ElementsAre("gm10", "off", "proposed"));
+  EXPECT_EQ(names, variants);
   EXPECT_EQ(c["errors"].size(), 0u) << YAML::Dump(c["errors"]);
-  // Each plot holds one series per run: the velocity panel 3 columns x 3 runs.
-  EXPECT_EQ(c["plots"][0]["series"].as<int>(), 9);
+  // Each plot holds one series per run: the velocity panel 3 columns x the runs.
+  EXPECT_EQ(c["plots"][0]["series"].as<std::size_t>(), 3 * variants.size());
 
   const ChromiumRun two = DumpDom(FileUrl(Dir("two.html")));
   EXPECT_EQ(YAML::Load(ElementText(two.out, "braver-check"))["runs"].size(), 2u);
