@@ -73,6 +73,7 @@ systems:
       - {name: feet, size: 6, columns: [foot_left_x, foot_left_y, foot_left_z, foot_right_x, foot_right_y, foot_right_z], units: m}
       - {name: com_des, size: 3, columns: [com_des_x, com_des_y, com_des_z], units: m}
       - {name: gait, size: 4, columns: [phase_left, phase_right, contact_left, contact_right]}
+      - {name: com, size: 3, columns: [com_x, com_y, com_z], units: m}
       - {name: disturbance, size: 6, columns: [dist_fx, dist_fy, dist_fz, dist_tx, dist_ty, dist_tz], units: [N, N, N, N m, N m, N m]}
 connections:
   - plant.state -> controller.state
@@ -91,4 +92,5 @@ connections:
   - telemetry.feet -> log.feet
   - telemetry.com_des -> log.com_des
   - telemetry.gait_flags -> log.gait
+  - telemetry.com -> log.com
   - disturbance.wrench -> log.disturbance
