@@ -43,6 +43,7 @@ void Simulator::EvalOutputs() {
 }
 
 void Simulator::Initialize() {
+  context_.CheckInputsFed();
   tick_ = 0;
   context_.set_time(0.0);
   for (int l = 0; l < context_.num_leaves(); ++l) context_.leaf(l).system().Initialize(context_.leaf(l));

@@ -33,12 +33,14 @@ class Simulator {
   explicit Simulator(const Diagram& diagram);
 
   DiagramContext& context() { return context_; }
+  const DiagramContext& context() const { return context_; }
   const Diagram& diagram() const { return *diagram_; }
   double base_step() const { return h_; }
   double time() const { return context_.time(); }
 
   void AddStopCondition(std::string name, StopCheck check, long every_ticks = 1);
-  // Time 0, each block's Initialize(), outputs at t = 0.
+  // Time 0, each block's Initialize(), outputs at t = 0. Throws InputError if an input of the
+  // diagram is not fed (DiagramContext::CheckInputsFed).
   void Initialize();
   // Steps until time t (rounded to the nearest base step) or until a stop condition fires.
   SimResult AdvanceTo(double t);

@@ -115,6 +115,20 @@ class System {
     return {this, num_outputs() - 1};
   }
 
+  // `calc` is any callable void(const Context&, T*) (for blocks whose ports are only known at
+  // run time, e.g. a block written in Python); T is given explicitly: DeclareOutput<T>(...).
+  template <class T, class F, std::enable_if_t<std::is_invocable_v<const F&, const Context&, T*>, int> = 0>
+  OutputPort<T> DeclareOutput(std::string name, std::string unit, F calc, std::vector<int> feedthrough,
+                              T prototype = ZeroValue<T>()) {
+    OutputPortInfo info;
+    FillPort<T>(&info, std::move(name), std::move(unit), std::move(prototype));
+    info.calc = [calc = std::move(calc)](const Context& ctx, void* out) { calc(ctx, static_cast<T*>(out)); };
+    info.feedthrough = std::move(feedthrough);
+    for (int i : info.feedthrough) CheckInputIndex(i);
+    outputs_.push_back(std::move(info));
+    return {this, num_outputs() - 1};
+  }
+
   // Discrete state made by `make` in each new Context.
   template <class T, class F, std::enable_if_t<std::is_invocable_v<F>, int> = 0>
   StateIndex<T> DeclareState(std::string name, F make) {

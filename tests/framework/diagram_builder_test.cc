@@ -154,7 +154,8 @@ TEST(DiagramBuilder, UnfedDiagramInputCannotRun) {
   auto& s1 = inner.Add<test::Scale>("s1", 2.0);
   inner.ExportInput(s1.u, "u");
   auto d = inner.Build();
-  EXPECT_THROW(DiagramContext c(*d), InputError);
+  Simulator sim(*d);
+  EXPECT_THROW(sim.Initialize(), InputError);
 }
 
 TEST(DiagramBuilder, ExportedInputConnectedInsideIsConnectedTwice) {
