@@ -314,6 +314,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(base_ptr->state(), pv.in_);
   b.Connect(pv.out_, log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
   }
+  if (o.extend) o.extend(b);
   loop.diagram = b.Build();
   loop.plant = &plant;
   loop.log = &log;

@@ -5,6 +5,7 @@
 //
 // The controller reads the plant's true state (state estimation and the disturbance
 // estimators plug into its `state` and `external_wrench` inputs; W_ext is zero here).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "systems/sensors/imu_model.h"
 #include "systems/controllers/controller_config.h"
 #include "systems/framework/diagram.h"
+#include "systems/framework/diagram_builder.h"
 #include "systems/framework/log_sink.h"
 
 namespace braver {
@@ -45,6 +47,10 @@ struct WalkOptions {
   bool observers_on_controller_state = false;
   // Fault injection for tests: the IMU sample is NaN during [start, start + duration).
   double imu_nan_start_s = -1.0, imu_nan_duration_s = 0.0;
+  // Called on the loop's builder (named "walk") after every block is added and connected, just
+  // before Build(): the caller's own blocks beside the paper's (e.g. an observer written in
+  // Python, python/), connected by name ("plant.state", "proposed.wrench", ...).
+  std::function<void(DiagramBuilder&)> extend;
 };
 
 struct WalkLoop {

@@ -8,12 +8,8 @@
 
 namespace braver {
 
-WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
-  WalkResult r;
-  r.loop = BuildWalkLoop(o);
-  r.sim = std::make_unique<Simulator>(*r.loop.diagram);
-  const BraverPlant& plant = *r.loop.plant;
-  r.sim->AddStopCondition(
+void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits) {
+  sim.AddStopCondition(
       "fell",
       [&plant, limits](const DiagramContext& c) -> std::optional<std::string> {
         const RobotState& s = c.Get(plant.state());
@@ -31,18 +27,31 @@ WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
         return std::nullopt;
       },
       4);
+}
+
+WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& res,
+                             double commanded_speed, double wall) {
+  WalkSummary summary = SummarizeWalk(*loop.log, sim.context().Of(*loop.log), commanded_speed);
+  summary.fell = res.stopped;
+  summary.fall_time_s = res.stopped ? res.time : -1.0;
+  summary.reason = res.reason;
+  summary.duration_s = res.time;
+  const JointCommand& cmd = sim.context().Get(loop.command);
+  summary.qp_failures = cmd.qp_failures + cmd.trunk_qp_failures;
+  summary.wall_time_s = wall;
+  summary.realtime_factor = wall > 0 ? res.time / wall : 0.0;
+  return summary;
+}
+
+WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
+  WalkResult r;
+  r.loop = BuildWalkLoop(o);
+  r.sim = std::make_unique<Simulator>(*r.loop.diagram);
+  AddFallDetector(*r.sim, *r.loop.plant, limits);
   const auto start = std::chrono::steady_clock::now();
   const SimResult res = r.sim->AdvanceTo(o.duration_s);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.summary = SummarizeWalk(*r.loop.log, r.log_context(), o.speed);
-  r.summary.fell = res.stopped;
-  r.summary.fall_time_s = res.stopped ? res.time : -1.0;
-  r.summary.reason = res.reason;
-  r.summary.duration_s = res.time;
-  const JointCommand& cmd = r.sim->context().Get(r.loop.command);
-  r.summary.qp_failures = cmd.qp_failures + cmd.trunk_qp_failures;
-  r.summary.wall_time_s = wall;
-  r.summary.realtime_factor = wall > 0 ? res.time / wall : 0.0;
+  r.summary = SummarizeWalkRun(r.loop, *r.sim, res, o.speed, wall);
   return r;
 }
 

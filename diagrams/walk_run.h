@@ -24,4 +24,11 @@ struct WalkResult {
 
 WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {});
 
+// The pieces of RunWalk, for callers that step the loop themselves (the Python module):
+// the fall detector as a stop condition "fell" (checked every 4 base steps), and the summary of
+// a run that ended with `result` after `wall_s` seconds of wall time.
+void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits = {});
+WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& result,
+                             double commanded_speed, double wall_s);
+
 }  // namespace braver
