@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "systems/framework/diagram_builder.h"
+#include "systems/framework/simulator.h"
 #include "tests/framework/test_blocks.h"
 
 namespace braver {
@@ -17,6 +19,33 @@ TEST(System, DeclaresPortsWithTypesUnitsAndFeedthrough) {
   EXPECT_EQ(s.output_info(0).feedthrough, std::vector<int>{0});
   test::Pass<Eigen::Vector3d> p("p");
   EXPECT_EQ(p.output_info(0).type_name, "Vector<3>");
+}
+
+// Outputs whose calc is a callable made at run time (as the Python module's blocks declare them):
+// one output per offset, each y_i = u + i.
+class Offsets : public System {
+ public:
+  Offsets(std::string name, int n) : System(std::move(name)) {
+    u = DeclareInput<double>("u", "m");
+    for (int i = 0; i < n; ++i) {
+      DeclareOutput<double>("y" + std::to_string(i), "m",
+                            [this, i](const Context& c, double* y) { *y = c.input(u) + i; }, {u.index});
+    }
+  }
+  InputPort<double> u;
+};
+
+TEST(System, DeclaresOutputsComputedByCallables) {
+  DiagramBuilder b("top");
+  auto& clock = b.Add<test::Clock>("clock");
+  auto& o = b.Add<Offsets>("offsets", 3);
+  b.Connect(clock.y, o.u);
+  auto d = b.Build();
+  EXPECT_EQ(o.output_info(2).feedthrough, std::vector<int>{0});
+  EXPECT_EQ(o.output_info(2).type_name, "double");
+  Simulator sim(*d);
+  sim.AdvanceTo(0.25);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(sim.context().Get(o.GetOutput<double>("y" + std::to_string(i))), 0.25 + i);
 }
 
 TEST(System, GetPortByNameChecksNameAndType) {
