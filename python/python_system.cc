@@ -33,19 +33,26 @@ const Context& PythonContext::ctx() const {
 
 double PythonContext::time() const { return ctx().time(); }
 
-py::object PythonContext::input(py::handle port) const {
-  const Context& c = ctx();
+int PythonContext::Index(py::handle key, int count, const std::function<int(const std::string&)>& find,
+                         const char* what, const std::string& names) const {
   int i = -1;
-  if (py::isinstance<py::int_>(port)) {
-    i = port.cast<int>();
-    if (i < 0 || i >= system_->num_inputs()) i = -1;
-  } else if (py::isinstance<py::str>(port)) {
-    i = system_->FindInput(port.cast<std::string>());
+  if (py::isinstance<py::int_>(key)) {
+    i = key.cast<int>();
+    if (i < 0 || i >= count) i = -1;
+  } else if (py::isinstance<py::str>(key)) {
+    i = find(key.cast<std::string>());
   }
   if (i < 0) {
-    throw InputError(system_->Describe() + " has no input " + Str(py::repr(port)) + "; its inputs are: " +
-                     system_->InputNames());
+    throw InputError(system_->Describe() + " has no " + what + " " + Str(py::repr(key)) + "; its " + what + "s are: " +
+                     names);
   }
+  return i;
+}
+
+py::object PythonContext::input(py::handle port) const {
+  const Context& c = ctx();
+  const int i = Index(port, system_->num_inputs(), [&](const std::string& n) { return system_->FindInput(n); },
+                      "input", system_->InputNames());
   const int n = system_->input_size(i);
   const void* v = c.input_raw(i);
   if (n == 0) return py::float_(*static_cast<const double*>(v));
@@ -53,18 +60,8 @@ py::object PythonContext::input(py::handle port) const {
 }
 
 int PythonContext::FindStateIndex(py::handle name) const {
-  int i = -1;
-  if (py::isinstance<py::int_>(name)) {
-    i = name.cast<int>();
-    if (i < 0 || i >= system_->num_states()) i = -1;
-  } else if (py::isinstance<py::str>(name)) {
-    i = system_->FindState(name.cast<std::string>());
-  }
-  if (i < 0) {
-    throw InputError(system_->Describe() + " has no state " + Str(py::repr(name)) + "; its states are: " +
-                     system_->StateNames());
-  }
-  return i;
+  return Index(name, system_->num_states(), [&](const std::string& n) { return system_->FindState(n); }, "state",
+               system_->StateNames());
 }
 
 py::object PythonContext::state(py::handle name) const {

@@ -20,6 +20,7 @@
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ class PythonContext {
  private:
   const Context& ctx() const;
   int FindStateIndex(py::handle name) const;
+  // The port or state `key` names (a name or an index below `count`); InputError listing `names`.
+  int Index(py::handle key, int count, const std::function<int(const std::string&)>& find, const char* what,
+            const std::string& names) const;
   const PythonSystem* system_;
   const Context* ctx_;
   Context* mutable_ctx_;
