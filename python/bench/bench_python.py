@@ -9,6 +9,7 @@
 Each figure: the median over the repeats and the spread (min .. max).
 """
 import argparse
+import json
 import math
 import os
 import statistics
@@ -39,19 +40,24 @@ def timed(f):
 
 walk = dict(speed=0.1, duration=args.duration, disturbances=["force:y:sine:amp=10:period=2"])
 flags = ["--speed", "0.1", "--duration", str(args.duration), "--disturbance", "force:y:sine:amp=10:period=2"]
-cli, py, py_files = [], [], []
+cli, py, py_files, cli_loop, py_loop = [], [], [], [], []
 with tempfile.TemporaryDirectory() as tmp:
     for r in range(args.repeats):  # interleaved, so that a load change affects all three alike
         cli.append(timed(lambda: subprocess.run([args.exe, "run", "walk", *flags, "--out", tmp + "/cli"],
                                                 check=True, capture_output=True)))
-        py.append(timed(lambda: braver.run_walk(**walk)))
+        with open(tmp + "/cli/summary.json") as f:
+            cli_loop.append(json.load(f)["wall_time_s"])
+        py.append(timed(lambda: py_loop.append(braver.run_walk(**walk)[0]["wall_time_s"])))
         py_files.append(timed(lambda: braver.run_walk(out=tmp + "/py", **walk)))
 print("walk of %.3g s simulated, wall time in s:" % args.duration)
 print("  braver run walk (process)        " + stats(cli))
 print("  braver.run_walk                  " + stats(py))
 print("  braver.run_walk(out=DIR)         " + stats(py_files))
+print("  stepping alone (summary wall_time_s): CLI " + stats(cli_loop))
+print("                                       run_walk " + stats(py_loop))
 print("  run_walk / CLI (medians)         %.4f; with files %.4f" % (statistics.median(py) / statistics.median(cli),
                                                                     statistics.median(py_files) / statistics.median(cli)))
+print("  stepping alone, run_walk / CLI (medians) %.4f" % (statistics.median(py_loop) / statistics.median(cli_loop)))
 
 
 class PassThrough(braver.LeafSystem):
