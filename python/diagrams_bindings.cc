@@ -168,7 +168,7 @@ void BindDiagrams(py::module_& m) {
   py::class_<PyWalkLoop>(m, "WalkLoop",
                          "The paper's closed loop (Fig. 2) built by braver.walk_loop: unpack it as `diagram, sim`.")
       .def_property_readonly("diagram", [](PyWalkLoop& w) -> const Diagram& { return *w.loop.diagram; },
-                             py::return_value_policy::reference_internal)
+                             py::return_value_policy::reference_internal, "the loop's diagram (named 'walk')")
       .def_property_readonly("simulator", [](PyWalkLoop& w) -> PySimulator& { return *w.sim; },
                              py::return_value_policy::reference_internal,
                              "its simulator; a stop condition 'fell' ends a run when the torso is below 0.20 m or tilted over 0.8 rad")
@@ -179,7 +179,7 @@ void BindDiagrams(py::module_& m) {
            }, "the run so far summarized as summary.json (fell, mean_speed_x, max_abs_roll, ...)")
       .def("__iter__", [](py::object self) {
         return py::iter(py::make_tuple(self.attr("diagram"), self.attr("simulator")));
-      });
+      }, "(diagram, simulator), for `diagram, sim = braver.walk_loop(...)`");
 
   const std::string loop_doc = std::string(R"(walk_loop(**options) -> WalkLoop (unpack: diagram, sim = braver.walk_loop(...))
 

@@ -81,7 +81,9 @@ Vectors are float64 numpy arrays (copies), structs are dicts of their fields.)";
 }  // namespace
 
 void BindFramework(py::module_& m, const BlockRegistry& registry) {
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  input_error.attr("__doc__") = "Bad input (a parameter, a port name, a spec, a value): the C++ library's InputError, whose "
+                                "message names what is wrong and how to fix it. A ValueError.";
   AddFrameworkValues(PortValues::Instance());
 
   py::class_<PythonContext>(m, "Context",
@@ -123,7 +125,7 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
       .def_property_readonly("outputs", [](const Diagram& d) { return PortList(d, false); }, "the diagram's own (exported) outputs")
       .def("__repr__", [](const Diagram& d) {
         return "<braver.Diagram '" + d.name() + "': " + std::to_string(d.schedule().leaves.size()) + " blocks>";
-      });
+      }, "name and number of leaf blocks");
 
   py::class_<DiagramBuilder>(m, "DiagramBuilder", kBuilderDoc)
       .def(py::init<std::string>(), py::arg("name") = "diagram")
@@ -174,7 +176,8 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
            "the LogSink at `path` as {column: numpy array}, 't' (s) first; column names as in log.csv")
       .def("write_log", &PySimulator::WriteLog, py::arg("path"), py::arg("csv"),
            "writes the LogSink at `path` as CSV (the same bytes as the command-line program's log.csv)")
-      .def_property_readonly("diagram", &PySimulator::diagram, py::return_value_policy::reference_internal);
+      .def_property_readonly("diagram", &PySimulator::diagram, py::return_value_policy::reference_internal,
+                             "the diagram it steps");
 
   m.def("blocks", [&registry]() {
           py::dict d;
