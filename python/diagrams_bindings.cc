@@ -28,8 +28,8 @@ const char* kWalkArgs = R"(Keyword arguments (the flags of `braver run walk`, sa
                           'torque:x:sine:amp=2.5:period=2', 'force:x:pulse:amp=60:start=5:duration=0.1'
                           (world axes, at the torso CoM; N or N m, s)
     loads=[]              props: 'cart[:mass=7]', 'box[:mass=2][:start=5][:duration=10]'
-    observers=['proposed']  observers run side by side and logged: 'proposed', 'gm:<cut-off Hz>'
-    estimator='proposed'  the one feeding W_ext to the trunk planner: 'proposed' | 'gm'
+    observers=['proposed']  observers run side by side and logged: 'proposed', 'lowlag', 'gm:<cut-off Hz>'
+    estimator='proposed'  the one feeding W_ext to the trunk planner: 'proposed' | 'lowlag' | 'gm'
     gm_cutoff=10.0        cut-off of the GM observer chosen by estimator='gm', Hz
     maf=True              the moving-average filter (eq. 18) of the proposed estimator
     compensation=False    feed the estimate to the trunk planner (eq. 21) and the foot placement
@@ -109,7 +109,7 @@ WalkOptions ToWalkOptions(const py::kwargs& kw, std::set<std::string> extra = {}
   for (const auto& l : k.List("loads", {})) ApplyLoadSpec(l, &o.plant);
   o.observers = k.List("observers", o.observers);
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
-  o.estimator = k.Choice("estimator", o.estimator, {"proposed", "gm"});
+  o.estimator = k.Choice("estimator", o.estimator, {"proposed", "lowlag", "gm"});
   o.gm_cutoff_hz = k.Get<double>("gm_cutoff", o.gm_cutoff_hz, "a number (Hz)");
   if (!(o.gm_cutoff_hz > 0.0) || !std::isfinite(o.gm_cutoff_hz)) throw InputError("walk option 'gm_cutoff' must be > 0 Hz");
   o.moving_average = k.Get<bool>("maf", o.moving_average, "True or False");
@@ -208,7 +208,7 @@ Runs the closed loop for `duration` seconds (or until it falls) exactly as `brav
 with the same flags: `summary` is the dict of summary.json (fell, fall_time_s, reason,
 duration_s, mean_speed_x, lateral_drift_m, drift_x_m, yaw_drift_rad, max_abs_roll,
 max_abs_pitch, height_min, height_max, height_initial, qp_failures, wall_time_s,
-realtime_factor), `log` the columns of log.csv as {name: float64 array} (names without the
+realtime_factor; not the push_recovery_s and push_peak_dv the CLI adds for pushes), `log` the columns of log.csv as {name: float64 array} (names without the
 units: 't', 'base_x', ..., 'f_ext_proposed_y'). Nothing is written unless out='DIR' (then
 DIR/log.csv and DIR/summary.json, byte for byte as the command-line program writes them).
 
