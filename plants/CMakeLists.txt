@@ -1,6 +1,6 @@
 # Only this folder's sources include Simbody headers; they are built with NDEBUG undefined (see
 # the top-level CMakeLists.txt and shared/TOOLCHAIN.md). Public headers here never include Simbody.
-# MuJoCo is linked PUBLIC only so that tests/plants can check the dynamics against it.
+# MuJoCo is the second engine (MujocoPlant) and the dynamics check of tests/plants.
 braver_library(braver_plants braver_framework SimTKsimbody SimTKmath SimTKcommon urdfdom::urdfdom_model
                mujoco::mujoco)
 get_target_property(_type braver_plants TYPE)

@@ -7,7 +7,7 @@ namespace braver {
 BraverPlant::BraverPlant(std::string name, const PlantConfig& config, double period_s)
     : System(std::move(name)), config_(config), period_(period_s) {
   if (!(period_s > 0.0)) throw InputError("plant '" + this->name() + "': period must be > 0 s");
-  prototype_ = std::make_unique<SimbodyPlant>(config_);
+  prototype_ = MakePlantSimulation(config_);
   if (prototype_->num_joints() != 6 || prototype_->num_feet() != 2) {
     throw InputError("plant '" + this->name() + "': the model has " + std::to_string(prototype_->num_joints()) +
                      " joints and " + std::to_string(prototype_->num_feet()) +
@@ -25,8 +25,12 @@ BraverPlant::BraverPlant(std::string name, const PlantConfig& config, double per
   external_wrench_ = DeclareOutput<V6>("external_wrench", "N, N m", &BraverPlant::CalcWrench, {});
   plant_state_ = DeclareOutput<PlantStateView>("plant_state", "", &BraverPlant::CalcView, {});
   sim_ = DeclareState<Sim>("simulation", [this] {
-    return Sim{std::make_unique<SimbodyPlant>(config_), Eigen::VectorXd::Zero(6)};
+    return Sim{MakePlantSimulation(config_), Eigen::VectorXd::Zero(6)};
   });
+}
+
+std::string BraverPlant::kind() const {
+  return config_.engine == PlantEngine::kMujoco ? "BraverPlant (MuJoCo)" : "BraverPlant";
 }
 
 void BraverPlant::Initialize(Context& ctx) const {

@@ -1,6 +1,7 @@
 #pragma once
-// BraverPlant: the simulated robot as a block (SimbodyPlant in the Context: each Context has
-// its own simulation). A sampled block of period T (2 ms): at each sample its outputs give the
+// BraverPlant: the simulated robot as a block (a PlantSimulation in the Context: each Context
+// has its own simulation). PlantConfig::engine chooses the physics engine, SimbodyPlant or
+// MujocoPlant; the ports, units and frames are the same on both. A sampled block of period T (2 ms): at each sample its outputs give the
 // true state at that instant; its Update integrates [t, t + T] with the inputs of that instant
 // held (internal steps of PlantConfig::integrator.max_step, 0.5 ms). Its outputs read only its
 // state (no feedthrough), so a controller fed by them and feeding it closes the loop without an
@@ -19,7 +20,7 @@
 
 #include "plants/plant_config.h"
 #include "plants/plant_ports.h"
-#include "plants/simbody_plant.h"
+#include "plants/plant_simulation.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
 
@@ -28,7 +29,8 @@ namespace braver {
 class BraverPlant final : public System {
  public:
   BraverPlant(std::string name, const PlantConfig& config, double period_s = 2e-3);
-  std::string kind() const override { return "BraverPlant"; }
+  // "BraverPlant" on Simbody, "BraverPlant (MuJoCo)" on MuJoCo (what graphs show).
+  std::string kind() const override;
   const PlantConfig& config() const { return config_; }
   const UrdfModel& model() const { return prototype_->model(); }
   // The state every run starts from (the plant's configured initial pose at rest).
@@ -45,11 +47,11 @@ class BraverPlant final : public System {
   void Initialize(Context& ctx) const override;
   void Update(Context& ctx) const override;
   // The simulation inside a Context (for tests and energy checks).
-  const SimbodyPlant& plant(const Context& ctx) const { return *ctx.state(sim_).plant; }
+  const PlantSimulation& plant(const Context& ctx) const { return *ctx.state(sim_).plant; }
 
  protected:
   struct Sim {
-    std::unique_ptr<SimbodyPlant> plant;
+    std::unique_ptr<PlantSimulation> plant;
     Eigen::VectorXd tau;  // preallocated (6)
   };
   StateIndex<Sim> sim_;
@@ -63,7 +65,7 @@ class BraverPlant final : public System {
 
   PlantConfig config_;
   double period_;
-  std::unique_ptr<SimbodyPlant> prototype_;  // for the model, limits and the initial state
+  std::unique_ptr<PlantSimulation> prototype_;  // for the model, limits and the initial state
   Eigen::VectorXd q0_, v0_;
   InputPort<Eigen::Matrix<double, 6, 1>> tau_, wrench_;
   OutputPort<RobotState> state_;

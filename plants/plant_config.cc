@@ -42,6 +42,19 @@ void ValidatePlantConfig(const PlantConfig& c) {
     Require(c.cart.rope_stiffness > 0.0, "cart.rope_stiffness", "> 0 N/m", c.cart.rope_stiffness);
     Require(c.cart.rope_damping >= 0.0, "cart.rope_damping", ">= 0 N s/m", c.cart.rope_damping);
   }
+  if (c.engine == PlantEngine::kMujoco) {
+    if (c.integrator.kind == PlantIntegrator::kRungeKuttaMerson) {
+      throw InputError("PlantConfig.integrator.kind = RungeKuttaMerson is Simbody's; on MuJoCo use "
+                       "SemiExplicitEuler (MuJoCo's Euler) or RungeKutta4.");
+    }
+    Require(c.mujoco.timeconst > 0.0, "mujoco.timeconst", "> 0 s", c.mujoco.timeconst);
+    Require(c.mujoco.dampratio > 0.0, "mujoco.dampratio", "> 0", c.mujoco.dampratio);
+    Require(c.mujoco.solimp[0] > 0.0 && c.mujoco.solimp[0] < 1.0, "mujoco.solimp[0]", "in (0, 1)",
+            c.mujoco.solimp[0]);
+    Require(c.mujoco.solimp[1] >= c.mujoco.solimp[0] && c.mujoco.solimp[1] < 1.0, "mujoco.solimp[1]",
+            "in [solimp[0], 1)", c.mujoco.solimp[1]);
+    Require(c.mujoco.solimp[2] > 0.0, "mujoco.solimp[2]", "> 0 m", c.mujoco.solimp[2]);
+  }
   if (c.box.enabled) {
     Require(c.box.mass > 0.0, "box.mass", "> 0 kg", c.box.mass);
     Require(c.box.start >= 0.0, "box.start", ">= 0 s", c.box.start);
@@ -49,6 +62,16 @@ void ValidatePlantConfig(const PlantConfig& c) {
     Require(c.box.size.minCoeff() > 0.0, "box.size", "> 0 m in every direction",
             c.box.size.minCoeff());
   }
+}
+
+PlantEngine ParsePlantEngine(const std::string& name) {
+  if (name == "simbody") return PlantEngine::kSimbody;
+  if (name == "mujoco") return PlantEngine::kMujoco;
+  throw InputError("unknown physics engine '" + name + "'; valid engines: simbody, mujoco");
+}
+
+const char* PlantEngineName(PlantEngine engine) {
+  return engine == PlantEngine::kMujoco ? "mujoco" : "simbody";
 }
 
 }  // namespace braver

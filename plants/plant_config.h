@@ -1,5 +1,5 @@
 #pragma once
-// PlantConfig: every option of SimbodyPlant, as plain data with units. The defaults are the
+// PlantConfig: every option of the plants (SimbodyPlant, MujocoPlant), as plain data with units. The defaults are the
 // project's BRAVER set-up; where a figure is ours rather than the paper's, the comment says
 // "assumed" (see also plants/models/braver.urdf and shared/braver.md).
 #include <string>
@@ -46,6 +46,29 @@ struct ContactConfig {
   double friction = 0.8;      // mu (static = dynamic), braver.md's assumed ground friction
   double tangential_stiffness = 2e4;  // k_t, N/m (assumed: 0.5 mm of stick for 10 N)
   double tangential_damping = 30.0;   // d_t, N s/m (assumed)
+};
+
+// The physics engine that simulates the plant (plants/plant_simulation.h).
+enum class PlantEngine {
+  kSimbody,  // SimbodyPlant: Hunt-Crossley contact with an elastic friction anchor (ContactConfig)
+  kMujoco,   // MujocoPlant: MuJoCo 2.2.2's soft constraint contact (MujocoContactConfig)
+};
+
+// MuJoCo's contact between each foot sphere and the ground plane (condim 3: normal and two
+// tangential directions, no torsional or rolling friction). Friction mu is ContactConfig::friction
+// (0.8), the same on both engines. The constraint's reference acceleration is
+//   a_ref = -b v - k r,  k = 1 / (d_max^2 timeconst^2 dampratio^2),  b = 2 / (d_max timeconst)
+// for a penetration r (m) and its rate v; its impedance d(r) rises from solimp[0] at r = 0 to
+// solimp[1] at r >= solimp[2] m (d = 1 would be a hard contact). At rest the penetration is
+// about ((1 - d) / d) a0 / k, a0 the foot's acceleration the contact prevents (large on
+// BRAVER's light shanks): MuJoCo's default time constant of 20 ms sinks the feet 3.1 mm under
+// the standing robot, 5 ms 0.36 mm (measured, tests/plants/mujoco_plant_test.cc), near the
+// Simbody plant's 0.8 mm; 5 ms is 10 plant steps, above MuJoCo's stability floor of 2 steps.
+struct MujocoContactConfig {
+  double timeconst = 0.005;  // s, solref[0] (assumed, see above)
+  double dampratio = 1.0;   // solref[1], 1 = critically damped
+  double solimp[3] = {0.9, 0.95, 0.001};  // d_min, d_max, width (m)
+  bool elliptic_cone = false;  // false: pyramidal cone (4 edges, like the controller's pyramids)
 };
 
 // A cart on the ground (mass `mass`, sliding friction `friction` against the ground) pulled by
@@ -95,11 +118,13 @@ inline Eigen::VectorXd BraverNominalStance() {
 }
 
 struct PlantConfig {
+  PlantEngine engine = PlantEngine::kSimbody;
   std::string urdf_path;    // empty: plants/models/braver.urdf
   bool gravity = true;
   double gravity_magnitude = 9.81;  // m/s^2 along -z
   Gantry gantry = Gantry::kNone;
-  ContactConfig contact;
+  ContactConfig contact;         // enabled and friction apply to both engines, the rest to Simbody
+  MujocoContactConfig mujoco;    // MuJoCo only
   CartConfig cart;
   BoxConfig box;
   IntegratorConfig integrator;
@@ -112,5 +137,9 @@ struct PlantConfig {
 
 // Checks the ranges of every field that is in use (InputError naming the field otherwise).
 void ValidatePlantConfig(const PlantConfig& config);
+
+// "simbody" | "mujoco" (the --engine flag); anything else is an InputError listing both.
+PlantEngine ParsePlantEngine(const std::string& name);
+const char* PlantEngineName(PlantEngine engine);  // "simbody" | "mujoco"
 
 }  // namespace braver

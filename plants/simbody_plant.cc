@@ -188,18 +188,7 @@ struct SimbodyPlant::Impl {
     inputs.tau = Eigen::VectorXd::Zero(n);
     inputs.anchors.assign(model.feet().size(), Eigen::Vector2d::Zero());
 
-    Eigen::VectorXd joints = config.initial_joint_positions;
-    if (joints.size() == 0) {
-      joints = Eigen::VectorXd::Zero(n);
-      for (int i = 0; i < n; ++i) {
-        joints[i] = std::clamp(0.0, model.joint(i).lower, model.joint(i).upper);
-      }
-    }
-    if (joints.size() != n) {
-      throw InputError("PlantConfig.initial_joint_positions has " +
-                       std::to_string(joints.size()) + " entries; the model '" + model.name() +
-                       "' has " + std::to_string(n) + " joints (or leave it empty).");
-    }
+    const Eigen::VectorXd joints = InitialJointPositions(model, config);
     Eigen::VectorXd q = Standing(joints, 0.0);
     if (config.initial_torso_height >= 0.0) q[2] = config.initial_torso_height;
 
@@ -219,15 +208,7 @@ struct SimbodyPlant::Impl {
       fm.foot_centre.push_back(f.center);
       fm.foot_model.emplace_back(config.contact, f.radius);
     }
-    if (config.box.enabled) {
-      const Eigen::Vector3d s = config.box.size;
-      box.mass = config.box.mass;
-      box.com = config.box.center;
-      box.inertia = (box.mass / 12.0) * Eigen::Vector3d(s.y() * s.y() + s.z() * s.z(),
-                                                        s.x() * s.x() + s.z() * s.z(),
-                                                        s.x() * s.x() + s.y() * s.y())
-                                            .asDiagonal();
-    }
+    if (config.box.enabled) box = BoxInertial(config.box);
     bare = MakeWorld(options);
     if (config.box.enabled) {
       options.extra_root_mass = box;
@@ -297,21 +278,7 @@ struct SimbodyPlant::Impl {
   }
 
   Eigen::VectorXd Standing(const Eigen::VectorXd& joints, double clearance) {
-    const int n = model.num_joints();
-    if (joints.size() != n) {
-      throw std::invalid_argument("StandingConfiguration: expected " + std::to_string(n) +
-                                  " joint positions, got " + std::to_string(joints.size()));
-    }
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(7 + n);
-    q[3] = 1.0;
-    q.tail(n) = joints;
-    kinematics.Update(q, Eigen::VectorXd::Zero(6 + n));
-    double lowest = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < kinematics.num_feet(); ++i) {
-      lowest = std::min(lowest, kinematics.foot_position(i).z() - model.feet()[i].radius);
-    }
-    q[2] = clearance - lowest;
-    return q;
+    return braver::StandingConfiguration(model, &kinematics, joints, clearance);
   }
 
   bool BoxAttachedAt(double t) const {
@@ -350,20 +317,12 @@ struct SimbodyPlant::Impl {
       const SimTK::MobilizedBody& torso = w.matter.getMobilizedBody(fm.torso);
       const SimTK::Vec3 a =
           torso.findStationLocationInGround(s, ToVec3(config.cart.torso_attachment));
-      SimTK::Vec3 heading = torso.getBodyRotation(s).x();
-      heading[2] = 0.0;
-      heading = heading.norm() > 1e-9 ? heading / heading.norm() : SimTK::Vec3(1, 0, 0);
-      double d = config.cart.initial_distance;
-      if (d < 0.0) {
-        const double dz = a[2] - config.cart.attachment_height;
-        const double l0 = config.cart.rope_rest_length;
-        d = l0 > std::abs(dz) ? std::sqrt(l0 * l0 - dz * dz) : 0.0;
-      }
+      const Eigen::Vector3d start = CartStartPosition(config.cart, ToEigen(a), ToEigen(torso.getBodyRotation(s).x().asVec3()));
       const SimTK::MobilizedBody& cart = w.matter.getMobilizedBody(w.cart);
       const int cq = cart.getFirstQIndex(s), cu = cart.getFirstUIndex(s);
       s.updQ()[cq] = 0.0;
-      s.updQ()[cq + 1] = a[0] - d * heading[0];
-      s.updQ()[cq + 2] = a[1] - d * heading[1];
+      s.updQ()[cq + 1] = start.x();
+      s.updQ()[cq + 2] = start.y();
       s.updU()[cu] = s.updU()[cu + 1] = s.updU()[cu + 2] = 0.0;
     }
   }
@@ -599,16 +558,13 @@ struct SimbodyPlant::Impl {
     }
     out.box_attached = &w == boxed.get();
     if (out.box_attached) {
-      const Eigen::Vector3d g(0.0, 0.0, -fm.gravity);
       const Eigen::Vector3d p = ToEigen(x * ToVec3(box.com));
       const Eigen::Vector3d a = ToEigen(torso.findStationAccelerationInGround(s, ToVec3(box.com)));
-      const Eigen::Matrix3d inertia = out.torso_rotation * box.inertia *
-                                      out.torso_rotation.transpose();
-      const Eigen::Vector3d& omega = out.torso_angular_velocity;
-      const Eigen::Vector3d f_box = box.mass * (g - a);
-      force += f_box;
-      torque += -(inertia * out.torso_angular_acceleration + omega.cross(inertia * omega)) +
-                (p - c).cross(f_box);
+      const Eigen::Matrix<double, 6, 1> reaction =
+          BoxReaction(box, fm.gravity, out.torso_rotation, p, a, out.torso_angular_velocity,
+                      out.torso_angular_acceleration, c);
+      force += reaction.head<3>();
+      torque += reaction.tail<3>();
     }
     out.external_wrench.head<3>() = force;
     out.external_wrench.tail<3>() = torque;
@@ -627,8 +583,6 @@ SimbodyPlant::~SimbodyPlant() = default;
 
 const UrdfModel& SimbodyPlant::model() const { return impl_->model; }
 const PlantConfig& SimbodyPlant::config() const { return impl_->config; }
-int SimbodyPlant::num_joints() const { return impl_->model.num_joints(); }
-int SimbodyPlant::num_feet() const { return static_cast<int>(impl_->model.feet().size()); }
 
 void SimbodyPlant::SetJointTorques(const Eigen::VectorXd& tau) {
   const int n = num_joints();
@@ -647,10 +601,6 @@ void SimbodyPlant::SetExternalWrench(const Eigen::Vector3d& force, const Eigen::
   impl_->inputs.torque = torque;
 }
 
-void SimbodyPlant::SetExternalWrench(const Eigen::Matrix<double, 6, 1>& wrench) {
-  SetExternalWrench(wrench.head<3>(), wrench.tail<3>());
-}
-
 void SimbodyPlant::AdvanceTo(double t) { impl_->AdvanceTo(t); }
 
 void SimbodyPlant::SetState(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
@@ -663,7 +613,6 @@ Eigen::VectorXd SimbodyPlant::StandingConfiguration(const Eigen::VectorXd& joint
 }
 
 const PlantState& SimbodyPlant::state() const { return impl_->out; }
-double SimbodyPlant::time() const { return impl_->out.time; }
 
 double SimbodyPlant::KineticEnergy() const {
   const World& w = *impl_->active;

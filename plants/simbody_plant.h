@@ -30,50 +30,43 @@
 #include <Eigen/Core>
 
 #include "plants/plant_config.h"
+#include "plants/plant_simulation.h"
 #include "plants/plant_state.h"
 #include "plants/urdf_model.h"
 
 namespace braver {
 
-class SimbodyPlant {
+class SimbodyPlant final : public PlantSimulation {
  public:
   // Loads config.urdf_path (BRAVER's model if empty). Throws InputError.
   explicit SimbodyPlant(const PlantConfig& config = PlantConfig());
   SimbodyPlant(const UrdfModel& model, const PlantConfig& config);
-  ~SimbodyPlant();
+  ~SimbodyPlant() override;
   SimbodyPlant(const SimbodyPlant&) = delete;
   SimbodyPlant& operator=(const SimbodyPlant&) = delete;
 
-  const UrdfModel& model() const;
-  const PlantConfig& config() const;
-  int num_joints() const;
-  int num_feet() const;
+  const UrdfModel& model() const override;
+  const PlantConfig& config() const override;
 
-  void SetJointTorques(const Eigen::VectorXd& tau);
-  void SetExternalWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
-  // [force (N); torque (N m)], world, at the torso CoM.
-  void SetExternalWrench(const Eigen::Matrix<double, 6, 1>& wrench);
+  void SetJointTorques(const Eigen::VectorXd& tau) override;
+  void SetExternalWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) override;
+  using PlantSimulation::SetExternalWrench;
 
   // Integrates from time() to t >= time(). Throws std::invalid_argument if t < time().
-  void AdvanceTo(double t);
+  void AdvanceTo(double t) override;
 
-  // Sets time (s) and the robot's q (7 + n) and v (6 + n) in the project's convention.
-  // With Gantry::kFixedTorso the torso part is ignored; with kVerticalOnly only its height and
-  // vertical velocity are used. A cart is put back at rest behind the torso.
-  void SetState(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  // See PlantSimulation::SetState.
+  void SetState(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& v) override;
 
-  // q with the given joint positions, the torso level at x = y = 0 and the lowest foot sphere
-  // `clearance` metres above the ground.
   Eigen::VectorXd StandingConfiguration(const Eigen::VectorXd& joint_positions,
-                                        double clearance = 0.0) const;
+                                        double clearance = 0.0) const override;
 
-  const PlantState& state() const;
-  double time() const;
+  const PlantState& state() const override;
   // Mechanical energy of the whole system (robot, props) in J: kinetic, and potential
   // (gravity with zero at z = 0, elastic energy of contact and rope).
-  double KineticEnergy() const;
-  double PotentialEnergy() const;
-  long steps_taken() const;  // integrator steps since construction
+  double KineticEnergy() const override;
+  double PotentialEnergy() const override;
+  long steps_taken() const override;  // integrator steps since construction
 
  private:
   struct Impl;

@@ -2,15 +2,11 @@
 // MujocoReference (tests only): the same URDF loaded into MuJoCo 2.2.2 as an independent check
 // of RobotModel, converted to the project's coordinates.
 //
-// Loading (shared/TOOLCHAIN.md): MuJoCo fixes a URDF's root to the world, so the URDF is loaded
-// once as is (fusestatic off), saved as MJCF, a <freejoint/> inserted in the root body, and the
-// MJCF reloaded. mj_saveLastXML rounds to ~6 digits, so every geometric and inertial field of
-// the reloaded model is then overwritten with the full-precision values of the first load.
-// MuJoCo's own eigen-decomposition of a full inertia tensor (body_iquat, body_inertia) is only
-// good to ~1e-8 relative; it is checked against the URDF link's tensor at that level
-// (inertia_discrepancy()) and then replaced by an accurate decomposition of that tensor, so that
-// the comparison can be made at 1e-9. Everything else (frames, fixed links as separate bodies,
-// kinematics, dynamics) is MuJoCo's own.
+// Loading: plants/mujoco_urdf_loader.h (a free joint on the root, full-precision geometry and
+// inertias, MuJoCo's inertia decomposition checked against the URDF's tensors at 1e-6
+// (inertia_discrepancy()) and replaced by an accurate one, so that the comparison can be made at
+// 1e-9). Everything else (frames, fixed links as separate bodies, kinematics, dynamics) is
+// MuJoCo's own.
 //
 // Coordinates: MuJoCo's free joint has qvel = [linear velocity of the root origin (world),
 // angular velocity (root frame)]; ours v = [angular velocity (world), linear velocity (world)].
@@ -32,6 +28,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "plants/mujoco_urdf_loader.h"
 #include "plants/urdf_model.h"
 
 namespace braver::testing {
@@ -43,71 +40,9 @@ class MujocoReference {
   MujocoReference(const std::string& urdf_path, const UrdfModel& model,
                   const std::vector<std::string>& foot_links) {
     const std::vector<std::string>& joint_names = model.joint_names();
-    std::ifstream in(urdf_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string urdf = text.str();
-    const size_t robot = urdf.find("<robot");
-    urdf.insert(urdf.find('>', robot) + 1,
-                "<mujoco><compiler discardvisual=\"true\" fusestatic=\"false\"/></mujoco>");
-    mjModel* fixed = Load("robot.urdf", urdf);
-    const std::string path = "/tmp/braver_mujoco_" + std::to_string(getpid()) + ".xml";
-    char error[1000] = "";
-    if (!mj_saveLastXML(path.c_str(), fixed, error, sizeof(error))) {
-      throw std::runtime_error(std::string("mj_saveLastXML: ") + error);
-    }
-    std::ifstream saved(path);
-    std::stringstream mjcf_text;
-    mjcf_text << saved.rdbuf();
-    std::remove(path.c_str());
-    std::string mjcf = mjcf_text.str();
-    const size_t body = mjcf.find("<body", mjcf.find("<worldbody"));
-    mjcf.insert(mjcf.find('>', body) + 1, "<freejoint/>");
-    m_ = Load("robot.xml", mjcf);
-    if (m_->nbody != fixed->nbody || m_->njnt != fixed->njnt + 1 || m_->ngeom != fixed->ngeom) {
-      throw std::runtime_error("MuJoCo models differ in structure");
-    }
-    auto copy = [](mjtNum* dst, const mjtNum* src, int n) { std::memcpy(dst, src, n * sizeof(mjtNum)); };
-    copy(m_->body_pos, fixed->body_pos, 3 * m_->nbody);
-    copy(m_->body_quat, fixed->body_quat, 4 * m_->nbody);
-    copy(m_->body_ipos, fixed->body_ipos, 3 * m_->nbody);
-    copy(m_->body_iquat, fixed->body_iquat, 4 * m_->nbody);
-    copy(m_->body_mass, fixed->body_mass, m_->nbody);
-    copy(m_->body_inertia, fixed->body_inertia, 3 * m_->nbody);
-    copy(m_->jnt_pos + 3, fixed->jnt_pos, 3 * fixed->njnt);
-    copy(m_->jnt_axis + 3, fixed->jnt_axis, 3 * fixed->njnt);
-    copy(m_->geom_pos, fixed->geom_pos, 3 * m_->ngeom);
-    copy(m_->geom_quat, fixed->geom_quat, 4 * m_->ngeom);
-    copy(m_->geom_size, fixed->geom_size, 3 * m_->ngeom);
-    mj_deleteModel(fixed);
-    for (const UrdfLink& link : model.links()) {
-      if (!link.has_inertial) continue;
-      const int b = mj_name2id(m_, mjOBJ_BODY, link.name.c_str());
-      if (b < 0) throw std::runtime_error("MuJoCo has no body " + link.name);
-      const Eigen::Quaterniond iq(m_->body_iquat[4 * b], m_->body_iquat[4 * b + 1],
-                                  m_->body_iquat[4 * b + 2], m_->body_iquat[4 * b + 3]);
-      const Eigen::Matrix3d r = iq.normalized().toRotationMatrix();
-      const Eigen::Vector3d diag = Eigen::Map<const Eigen::Vector3d>(m_->body_inertia + 3 * b);
-      const Eigen::Matrix3d mine = r * diag.asDiagonal() * r.transpose();
-      const Eigen::Matrix3d& exact = link.inertial.inertia;
-      inertia_discrepancy_ = std::max(inertia_discrepancy_, (mine - exact).cwiseAbs().maxCoeff() /
-                                                               exact.cwiseAbs().maxCoeff());
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(exact);
-      Eigen::Matrix3d axes = eig.eigenvectors();
-      if (axes.determinant() < 0) axes.col(2) *= -1.0;
-      const Eigen::Quaterniond q(axes);
-      m_->body_iquat[4 * b] = q.w();
-      m_->body_iquat[4 * b + 1] = q.x();
-      m_->body_iquat[4 * b + 2] = q.y();
-      m_->body_iquat[4 * b + 3] = q.z();
-      for (int i = 0; i < 3; ++i) m_->body_inertia[3 * b + i] = eig.eigenvalues()[i];
-    }
-    if (inertia_discrepancy_ > 1e-6) {
-      char text[100];
-      std::snprintf(text, sizeof(text), "%.3e", inertia_discrepancy_);
-      throw std::runtime_error(std::string("MuJoCo's link inertias differ from the URDF's by ") +
-                               text + " (relative)");
-    }
+    MujocoUrdfLoader loader(urdf_path, model);
+    inertia_discrepancy_ = loader.inertia_discrepancy();
+    m_ = loader.Release().release();
     d_ = mj_makeData(m_);
     mj_setConst(m_, d_);
     nv_ = m_->nv;
@@ -224,19 +159,6 @@ class MujocoReference {
   double inertia_discrepancy() const { return inertia_discrepancy_; }
 
  private:
-  static mjModel* Load(const char* name, const std::string& text) {
-    auto vfs = std::make_unique<mjVFS>();
-    mj_defaultVFS(vfs.get());
-    mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(text.size()));
-    const int file = mj_findFileVFS(vfs.get(), name);
-    std::memcpy(vfs->filedata[file], text.data(), text.size());
-    char error[1000] = "";
-    mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
-    mj_deleteVFS(vfs.get());
-    if (m == nullptr) throw std::runtime_error(std::string("MuJoCo: ") + error);
-    return m;
-  }
-
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   int nv_ = 0;

@@ -1,0 +1,123 @@
+#include "plants/mujoco_builder.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "plants/plant_simulation.h"
+
+namespace braver {
+namespace {
+
+std::string Num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// The inertia of `a` and `b` together about their joint CoM, as mass, CoM and a principal
+// frame (quaternion w x y z) with the principal moments, all in the body frame.
+void Merge(const UrdfInertial& a, const UrdfInertial& b, mjModel* m, int body) {
+  const double mass = a.mass + b.mass;
+  const Eigen::Vector3d com = (a.mass * a.com + b.mass * b.com) / mass;
+  auto shifted = [&com](const UrdfInertial& x) {
+    const Eigen::Vector3d d = x.com - com;
+    return Eigen::Matrix3d(x.inertia + x.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+  };
+  const Eigen::Matrix3d inertia = shifted(a) + shifted(b);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) *= -1.0;
+  const Eigen::Quaterniond q(axes);
+  m->body_mass[body] = mass;
+  for (int i = 0; i < 3; ++i) {
+    m->body_ipos[3 * body + i] = com[i];
+    m->body_inertia[3 * body + i] = eig.eigenvalues()[i];
+  }
+  m->body_iquat[4 * body] = q.w();
+  m->body_iquat[4 * body + 1] = q.x();
+  m->body_iquat[4 * body + 2] = q.y();
+  m->body_iquat[4 * body + 3] = q.z();
+}
+
+}  // namespace
+
+MujocoBuilder::MujocoBuilder(const std::string& urdf_path, const UrdfModel& model, const PlantConfig& config,
+                             double torso_height)
+    : urdf_path_(urdf_path), model_(model), config_(config), torso_height_(torso_height) {}
+
+MjModelPtr MujocoBuilder::Build(bool with_box) const {
+  MujocoUrdfOptions options;
+  switch (config_.gantry) {
+    case Gantry::kNone: options.root_joint = "<freejoint name=\"braver_root\"/>"; break;
+    case Gantry::kVerticalOnly: options.root_joint = "<joint name=\"braver_root\" type=\"slide\" axis=\"0 0 1\"/>"; break;
+    case Gantry::kFixedTorso: options.root_joint = ""; break;
+  }
+  options.world_xml = "<geom name=\"braver_ground\" type=\"plane\" size=\"0 0 1\"/>";
+  if (config_.cart.enabled) {
+    const double m = config_.cart.mass;
+    options.world_xml += "<body name=\"braver_cart\" pos=\"0 0 " + Num(config_.cart.attachment_height) + "\">" +
+                         "<joint name=\"braver_cart_x\" type=\"slide\" axis=\"1 0 0\"/>" +
+                         "<joint name=\"braver_cart_y\" type=\"slide\" axis=\"0 1 0\"/>" +
+                         "<inertial pos=\"0 0 0\" mass=\"" + Num(m) + "\" diaginertia=\"" + Num(m / 12.0 * (0.09 + 0.04)) +
+                         " " + Num(m / 12.0 * (0.16 + 0.04)) + " " + Num(m / 12.0 * (0.16 + 0.09)) + "\"/></body>";
+  }
+  MujocoUrdfLoader loader(urdf_path_, model_, options);
+  MjModelPtr model = loader.Release();
+  mjModel* m = model.get();
+
+  m->opt.timestep = config_.integrator.max_step;
+  m->opt.integrator = config_.integrator.kind == PlantIntegrator::kRungeKutta4 ? mjINT_RK4 : mjINT_EULER;
+  m->opt.cone = config_.mujoco.elliptic_cone ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
+  m->opt.gravity[0] = m->opt.gravity[1] = 0.0;
+  m->opt.gravity[2] = config_.gravity ? -config_.gravity_magnitude : 0.0;
+  if (!config_.contact.enabled) m->opt.disableflags |= mjDSBL_CONTACT;
+  m->opt.enableflags |= mjENBL_ENERGY;
+  for (int j = 0; j < m->njnt; ++j) m->jnt_limited[j] = 0;
+  for (int j = 0; j < m->nv; ++j) {
+    m->dof_damping[j] = 0.0;
+    m->dof_frictionloss[j] = 0.0;
+    m->dof_armature[j] = 0.0;
+  }
+
+  auto set_contact = [&](int g, int contype, int conaffinity) {
+    m->geom_contype[g] = contype;
+    m->geom_conaffinity[g] = conaffinity;
+    m->geom_condim[g] = 3;
+    m->geom_friction[3 * g] = config_.contact.friction;
+    m->geom_friction[3 * g + 1] = m->geom_friction[3 * g + 2] = 0.0;
+    m->geom_solref[mjNREF * g] = config_.mujoco.timeconst;
+    m->geom_solref[mjNREF * g + 1] = config_.mujoco.dampratio;
+    for (int i = 0; i < 3; ++i) m->geom_solimp[mjNIMP * g + i] = config_.mujoco.solimp[i];
+    m->geom_margin[g] = 0.0;
+    m->geom_gap[g] = 0.0;
+  };
+  for (int g = 0; g < m->ngeom; ++g) m->geom_contype[g] = m->geom_conaffinity[g] = 0;
+  const int ground = mj_name2id(m, mjOBJ_GEOM, "braver_ground");
+  set_contact(ground, 0, 1);
+  for (const FootSphere& f : model_.feet()) {
+    const int b = mj_name2id(m, mjOBJ_BODY, f.link.c_str());
+    int geom = -1;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] == b && m->geom_type[g] == mjGEOM_SPHERE) geom = g;
+    }
+    if (geom < 0) throw std::runtime_error("MuJoCo has no sphere on the foot link '" + f.link + "'");
+    set_contact(geom, 1, 0);
+  }
+  if (config_.gantry == Gantry::kFixedTorso) m->body_pos[3 * 1 + 2] = torso_height_;
+  if (with_box) {
+    UrdfInertial torso;
+    torso.mass = m->body_mass[1];
+    torso.com = Eigen::Map<const Eigen::Vector3d>(m->body_ipos + 3);
+    const Eigen::Quaterniond iq(m->body_iquat[4], m->body_iquat[5], m->body_iquat[6], m->body_iquat[7]);
+    const Eigen::Matrix3d r = iq.normalized().toRotationMatrix();
+    torso.inertia = r * Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3).asDiagonal() * r.transpose();
+    Merge(torso, BoxInertial(config_.box), m, 1);
+  }
+  return model;
+}
+
+}  // namespace braver

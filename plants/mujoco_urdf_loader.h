@@ -1,0 +1,65 @@
+#pragma once
+// MujocoUrdfLoader: a URDF robot in MuJoCo 2.2.2 with a jointed root and full-precision
+// geometry and inertia (the model building of MujocoPlant and of the dynamics check in
+// tests/plants; shared/TOOLCHAIN.md).
+//
+// How: MuJoCo fixes a URDF's root to the world, so the URDF is loaded once as is (fusestatic
+// off: every URDF link stays a MuJoCo body, fixed joints included), saved as MJCF, the root
+// joint (`root_joint`, e.g. "<freejoint/>") inserted in the root body and `world_xml` (more
+// bodies and geoms) at the end of <worldbody>, and the MJCF reloaded. mj_saveLastXML rounds to
+// ~6 digits, so every geometric and inertial field of the robot's bodies, joints and geoms is
+// then copied from the first load. MuJoCo's own eigen-decomposition of a full inertia tensor is
+// good to ~1e-8 relative only: it is checked against the URDF link's tensor at 1e-6
+// (inertia_discrepancy()) and replaced by an accurate decomposition of the URDF's tensor.
+//
+// Numbering of the result: body 0 the world, bodies 1 .. robot_bodies() the URDF links (body 1
+// the root) in MuJoCo's order, then the bodies of world_xml; joint 0 the root joint (if any),
+// then the URDF's joints, then world_xml's; the world's geoms (world_xml's <geom>s directly in
+// <worldbody>) come first, then the robot's.
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+
+#include "plants/urdf_model.h"
+
+namespace braver {
+
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+struct MujocoUrdfOptions {
+  std::string root_joint = "<freejoint/>";  // MJCF inserted in the root body; "" welds it
+  std::string world_xml;                    // MJCF appended to <worldbody>
+};
+
+class MujocoUrdfLoader {
+ public:
+  // urdf_path: the file `model` was read from. Throws InputError (unreadable file) or
+  // std::runtime_error (MuJoCo rejects the model, or its inertias differ from the URDF's).
+  MujocoUrdfLoader(const std::string& urdf_path, const UrdfModel& model,
+                   const MujocoUrdfOptions& options = {});
+
+  // The model (owned by the caller from here on).
+  MjModelPtr Release() { return std::move(model_); }
+  const mjModel& model() const { return *model_; }
+  int robot_bodies() const { return robot_bodies_; }
+  // Largest relative difference of MuJoCo's own link inertia tensors from the URDF's.
+  double inertia_discrepancy() const { return inertia_discrepancy_; }
+
+  // Loads MJCF (or URDF) text through a virtual file system; `name` ends in .xml or .urdf.
+  static MjModelPtr LoadText(const std::string& name, const std::string& text);
+
+ private:
+  MjModelPtr model_;
+  int robot_bodies_ = 0;
+  double inertia_discrepancy_ = 0.0;
+};
+
+}  // namespace braver

@@ -1,0 +1,90 @@
+#include "plants/plant_simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "plants/mujoco_plant.h"
+#include "plants/robot_model.h"
+#include "plants/simbody_plant.h"
+#include "systems/framework/input_error.h"
+
+namespace braver {
+
+std::unique_ptr<PlantSimulation> MakePlantSimulation(const PlantConfig& config) {
+  if (config.engine == PlantEngine::kMujoco) return std::make_unique<MujocoPlant>(config);
+  return std::make_unique<SimbodyPlant>(config);
+}
+
+Eigen::VectorXd InitialJointPositions(const UrdfModel& model, const PlantConfig& config) {
+  const int n = model.num_joints();
+  Eigen::VectorXd joints = config.initial_joint_positions;
+  if (joints.size() == 0) {
+    joints = Eigen::VectorXd::Zero(n);
+    for (int i = 0; i < n; ++i) joints[i] = std::clamp(0.0, model.joint(i).lower, model.joint(i).upper);
+  }
+  if (joints.size() != n) {
+    throw InputError("PlantConfig.initial_joint_positions has " + std::to_string(joints.size()) +
+                     " entries; the model '" + model.name() + "' has " + std::to_string(n) +
+                     " joints (or leave it empty).");
+  }
+  return joints;
+}
+
+Eigen::VectorXd StandingConfiguration(const UrdfModel& model, RobotModel* kinematics,
+                                      const Eigen::VectorXd& joints, double clearance) {
+  const int n = model.num_joints();
+  if (joints.size() != n) {
+    throw std::invalid_argument("StandingConfiguration: expected " + std::to_string(n) +
+                                " joint positions, got " + std::to_string(joints.size()));
+  }
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7 + n);
+  q[3] = 1.0;
+  q.tail(n) = joints;
+  kinematics->Update(q, Eigen::VectorXd::Zero(6 + n));
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kinematics->num_feet(); ++i) {
+    lowest = std::min(lowest, kinematics->foot_position(i).z() - model.feet()[i].radius);
+  }
+  q[2] = clearance - lowest;
+  return q;
+}
+
+UrdfInertial BoxInertial(const BoxConfig& config) {
+  UrdfInertial box;
+  const Eigen::Vector3d s = config.size;
+  box.mass = config.mass;
+  box.com = config.center;
+  box.inertia = (box.mass / 12.0) * Eigen::Vector3d(s.y() * s.y() + s.z() * s.z(), s.x() * s.x() + s.z() * s.z(),
+                                                    s.x() * s.x() + s.y() * s.y())
+                                        .asDiagonal();
+  return box;
+}
+
+Eigen::Vector3d CartStartPosition(const CartConfig& cart, const Eigen::Vector3d& a, const Eigen::Vector3d& x_axis) {
+  Eigen::Vector3d heading(x_axis.x(), x_axis.y(), 0.0);
+  heading = heading.norm() > 1e-9 ? Eigen::Vector3d(heading / heading.norm()) : Eigen::Vector3d::UnitX();
+  double d = cart.initial_distance;
+  if (d < 0.0) {
+    const double dz = a.z() - cart.attachment_height;
+    const double l0 = cart.rope_rest_length;
+    d = l0 > std::abs(dz) ? std::sqrt(l0 * l0 - dz * dz) : 0.0;
+  }
+  return Eigen::Vector3d(a.x() - d * heading.x(), a.y() - d * heading.y(), cart.attachment_height);
+}
+
+Eigen::Matrix<double, 6, 1> BoxReaction(const UrdfInertial& box, double gravity, const Eigen::Matrix3d& r,
+                                        const Eigen::Vector3d& p_box, const Eigen::Vector3d& a_box,
+                                        const Eigen::Vector3d& omega, const Eigen::Vector3d& alpha,
+                                        const Eigen::Vector3d& com) {
+  const Eigen::Matrix3d inertia = r * box.inertia * r.transpose();
+  const Eigen::Vector3d f = box.mass * (Eigen::Vector3d(0.0, 0.0, -gravity) - a_box);
+  Eigen::Matrix<double, 6, 1> w;
+  w.head<3>() = f;
+  w.tail<3>() = -(inertia * alpha + omega.cross(inertia * omega)) + (p_box - com).cross(f);
+  return w;
+}
+
+}  // namespace braver
