@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <map>
 
 namespace braver {
 
@@ -27,6 +28,15 @@ std::vector<std::string> SplitList(const std::string& text) {
     a = b + 1;
   }
   return out;
+}
+
+CLI::Option* AddEngineOption(CLI::App& app, PlantEngine* engine) {
+  const std::map<std::string, PlantEngine> engines = {{"simbody", PlantEngine::kSimbody}, {"mujoco", PlantEngine::kMujoco}};
+  return app
+      .add_option("--engine", *engine,
+                  "physics engine of the plant: simbody (Hunt-Crossley contact) | mujoco (MuJoCo's soft contact)")
+      ->transform(CLI::CheckedTransformer(engines, CLI::ignore_case))
+      ->default_str(PlantEngineName(*engine));
 }
 
 }  // namespace braver

@@ -36,6 +36,7 @@ int DropScenario(const std::vector<std::string>& args) {
   app.add_flag("--plot", plot, "also write DIR/drop.png");
   bool validate = false;
   app.add_flag("--validate", validate, "check every flag and value and exit 0 without running");
+  AddEngineOption(app, &o.engine);
   if (int rc = Parse(app, args); rc >= 0) return rc;
   if (validate) return 0;
   o.hold.kp.setConstant(kp);

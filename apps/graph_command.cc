@@ -19,9 +19,17 @@ int GraphCommand(const std::vector<std::string>& args) {
   std::string name, out;
   app.add_option("diagram", name, "diagram name or spec file")->required();
   app.add_option("-o,--output", out, "output file: .svg, .png or .dot")->required();
+  PlantEngine engine = PlantEngine::kSimbody;
+  const CLI::Option* engine_flag = AddEngineOption(app, &engine);
   if (int rc = Parse(app, args); rc >= 0) return rc;
   std::unique_ptr<Diagram> diagram;
-  if (const CatalogEntry* e = FindDiagram(name)) {
+  const CatalogEntry* e = FindDiagram(name);
+  if (e && engine_flag->count() > 0) {
+    if (!e->build_on) throw InputError("diagram '" + name + "' has no plant: --engine applies to plant, drop and closed-loop");
+    diagram = e->build_on(engine);
+  } else if (engine_flag->count() > 0) {
+    throw InputError("--engine applies to the named diagrams plant, drop and closed-loop, not to '" + name + "'");
+  } else if (e) {
     diagram = e->build();
   } else if (name.size() > 5 && (name.ends_with(".yaml") || name.ends_with(".yml"))) {
     diagram = BuildDiagramFromSpecFile(name, MakeBlockLibrary());

@@ -30,6 +30,7 @@ int LoadExperiment(const std::vector<std::string>& args, const std::string& name
   app.add_option("--duration", o.walk.duration_s, "simulated time of each variant, s")->capture_default_str()->check(CLI::Range(1.0, 600.0));
   app.add_option("--gm-cutoff", o.gm_cutoff_hz, "cut-off of the GM observer, Hz")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--from", o.t0_s, "statistics after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);
+  AddEngineOption(app, &o.walk.plant.engine);
   if (int rc = Parse(app, args); rc >= 0) return rc;
   for (const auto& l : loads) ApplyLoadSpec(l, &o.walk.plant);
   if (!(o.t0_s < o.walk.duration_s)) throw InputError("--from must be before the end of the run (--duration)");

@@ -58,7 +58,7 @@ ObserverComparison ComparePooled(const ObserverComparisonOptions& o, const std::
     PrepareOutputFolder(j.run_dir);
     j.argv = {BraverExecutable(), "run", "observers", "--runs", "1", "--first-seed", std::to_string(seed),
               "--disturbance", o.disturbance, "--observers", observers, "--gyro-noise", num(o.gyro_noise),
-              "--duration", num(o.duration_s), "--from", num(o.t0_s), "--speed", num(o.speed), "--out", j.run_dir};
+              "--duration", num(o.duration_s), "--from", num(o.t0_s), "--speed", num(o.speed), "--engine", PlantEngineName(o.engine), "--out", j.run_dir};
     runs.push_back(j);
   }
   std::vector<std::string> failures;
@@ -106,6 +106,7 @@ int ObserversScenario(const std::vector<std::string>& args) {
       ->capture_default_str()->check(CLI::Range(0, 4096));
   bool validate = false;
   app.add_flag("--validate", validate, "check every flag and value and exit 0 without running");
+  AddEngineOption(app, &o.engine);
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.observers = SplitList(observers);
   for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name

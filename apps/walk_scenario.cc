@@ -94,6 +94,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--state", state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
   app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,lowlag,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
   app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
+  AddEngineOption(app, &o.plant.engine);
   app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);

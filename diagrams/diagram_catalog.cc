@@ -13,12 +13,27 @@ const std::vector<CatalogEntry>& DiagramCatalog() {
       {"demo", "the filter demo: sine -> Gaussian noise -> low-pass (eq. 4) -> moving average (eq. 18) -> log",
        [] { return BuildFilterDemo().diagram; }},
       {"filter-demo", "same as demo", [] { return BuildFilterDemo().diagram; }},
-      {"plant", "BRAVER with its sensors: plant -> IMU, joint encoders, telemetry -> log", [] { return BuildPlantDiagram().diagram; }},
+      {"plant", "BRAVER with its sensors: plant -> IMU, joint encoders, telemetry -> log", [] { return BuildPlantDiagram().diagram; },
+       [](PlantEngine e) {
+         PlantDiagramOptions o;
+         o.plant.engine = e;
+         return BuildPlantDiagram(o).diagram;
+       }},
       {"drop", "the drop scenario: plant on the vertical gantry, encoders -> joint PD stance hold -> plant, IMU, log",
-       [] { return BuildPlantDiagram(DropPlantOptions({})).diagram; }},
+       [] { return BuildPlantDiagram(DropPlantOptions({})).diagram; },
+       [](PlantEngine e) {
+         DropOptions o;
+         o.engine = e;
+         return BuildPlantDiagram(DropPlantOptions(o)).diagram;
+       }},
       {"closed-loop", "the paper's Fig. 2: plant, gait scheduler, foot placement, swing, trunk planner, whole-body "
                       "planner, KinWBC, torque QP, joint feedback, disturbance, log",
-       [] { return BuildWalkLoop(WalkOptions{}).diagram; }},
+       [] { return BuildWalkLoop(WalkOptions{}).diagram; },
+       [](PlantEngine e) {
+         WalkOptions o;
+         o.plant.engine = e;
+         return BuildWalkLoop(o).diagram;
+       }},
       {"observers", "the closed loop with the paper's observers side by side (proposed, GM at 100, 10, 5, 1, 0.1 Hz), "
                     "the proposed one compensating (any other wiring: braver run walk ... --graph FILE)",
        [] {

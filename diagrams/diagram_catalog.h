@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "plants/plant_config.h"
 #include "systems/framework/diagram.h"
 
 namespace braver {
@@ -14,6 +15,9 @@ struct CatalogEntry {
   std::string name;
   std::string summary;
   std::function<std::unique_ptr<Diagram>()> build;  // with default options
+  // The same diagram on the given physics engine (`braver graph NAME --engine E`); empty for
+  // diagrams without a plant.
+  std::function<std::unique_ptr<Diagram>(PlantEngine)> build_on = nullptr;
 };
 
 const std::vector<CatalogEntry>& DiagramCatalog();

@@ -40,6 +40,7 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
     WalkOptions w;
     w.duration_s = o.duration_s;
     w.speed = o.speed;
+    w.plant.engine = o.engine;
     w.disturbances = spec;
     w.observers = o.observers;
     w.imu.gyro_noise_stddev.setConstant(o.gyro_noise);

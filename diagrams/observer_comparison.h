@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "plants/plant_config.h"
+
 namespace braver {
 
 struct ObserverComparisonOptions {
@@ -22,6 +24,7 @@ struct ObserverComparisonOptions {
   double t0_s = 2.0;         // s, the MSE is taken after this
   double speed = 0.05;       // m/s, commanded forward speed
   unsigned long first_seed = 1;  // run r uses seed first_seed + r
+  PlantEngine engine = PlantEngine::kSimbody;
 };
 
 struct ObserverScore {

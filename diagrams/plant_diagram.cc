@@ -84,6 +84,7 @@ PlantDiagramOptions DropPlantOptions(const DropOptions& o) {
   }
   PlantDiagramOptions p;
   p.plant.urdf_path = o.urdf_path;
+  p.plant.engine = o.engine;
   p.plant.gantry = Gantry::kVerticalOnly;
   p.plant.initial_joint_positions = o.hold.q_ref;
   // The torso height at which the lowest foot sphere is `clearance_m` above the ground.

@@ -52,6 +52,7 @@ PlantDiagram BuildPlantDiagram(const PlantDiagramOptions& options = {});
 // orientation and x, y held), the legs held in the nominal stance by the PD, the lowest foot
 // `clearance_m` above the ground at t = 0.
 struct DropOptions {
+  PlantEngine engine = PlantEngine::kSimbody;
   std::string urdf_path;     // empty: plants/models/braver.urdf
   double duration_s = 3.0;   // s
   double clearance_m = 0.02;  // m, the torso starts this much higher than standing

@@ -35,6 +35,7 @@ WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
   const SimResult res = r.sim->AdvanceTo(o.duration_s);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.summary = SummarizeWalk(*r.loop.log, r.log_context(), o.speed);
+  r.summary.engine = PlantEngineName(o.plant.engine);
   r.summary.fell = res.stopped;
   r.summary.fall_time_s = res.stopped ? res.time : -1.0;
   r.summary.reason = res.reason;

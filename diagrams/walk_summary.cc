@@ -45,6 +45,7 @@ std::string ToJson(const WalkSummary& s) {
   for (char c : s.reason) reason += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
   std::ostringstream o;
   o << "{\n"
+    << "  \"engine\": \"" << s.engine << "\",\n"
     << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n"
     << "  \"fall_time_s\": " << (s.fell ? Num(s.fall_time_s) : "null") << ",\n"
     << "  \"reason\": \"" << reason << "\",\n"

@@ -9,6 +9,7 @@
 namespace braver {
 
 struct WalkSummary {
+  std::string engine = "simbody";  // the plant's physics engine: simbody | mujoco
   bool fell = false;
   double fall_time_s = -1.0;     // s, -1 if it did not fall
   std::string reason;            // why the run ended early ("" if it completed)
