@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apps/cli.h"
+#include "apps/compare_engines.h"
 #include "apps/drop_scenario.h"
 #include "apps/load_experiments.h"
 #include "apps/observers_scenario.h"
@@ -39,6 +40,8 @@ const std::vector<Scenario>& Scenarios() {
        DragScenario},
       {"box", "the paper's Sec. V-B: a 2 kg box on the torso for 10 s, compensation off / GM / proposed: DIR/table.md, DIR/<variant>/log.csv",
        BoxScenario},
+      {"compare-engines", "the same walk on Simbody and on MuJoCo side by side: DIR/table.md, DIR/compare.png, DIR/simbody|mujoco/",
+       CompareEnginesScenario},
   };
   return s;
 }

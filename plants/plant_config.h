@@ -55,20 +55,25 @@ enum class PlantEngine {
 };
 
 // MuJoCo's contact between each foot sphere and the ground plane (condim 3: normal and two
-// tangential directions, no torsional or rolling friction). Friction mu is ContactConfig::friction
-// (0.8), the same on both engines. The constraint's reference acceleration is
+// tangential directions, no torsional or rolling friction). Friction mu is
+// ContactConfig::friction (0.8), the same on both engines. The constraint's reference
+// acceleration is
 //   a_ref = -b v - k r,  k = 1 / (d_max^2 timeconst^2 dampratio^2),  b = 2 / (d_max timeconst)
 // for a penetration r (m) and its rate v; its impedance d(r) rises from solimp[0] at r = 0 to
 // solimp[1] at r >= solimp[2] m (d = 1 would be a hard contact). At rest the penetration is
 // about ((1 - d) / d) a0 / k, a0 the foot's acceleration the contact prevents (large on
-// BRAVER's light shanks): MuJoCo's default time constant of 20 ms sinks the feet 3.1 mm under
-// the standing robot, 5 ms 0.36 mm (measured, tests/plants/mujoco_plant_test.cc), near the
+// BRAVER's light shanks): MuJoCo's default time constant of 20 ms sinks the feet of the
+// standing robot 3.1 mm, 5 ms 0.55 mm (measured, tests/plants/mujoco_plant_test.cc), near the
 // Simbody plant's 0.8 mm; 5 ms is 10 plant steps, above MuJoCo's stability floor of 2 steps.
 struct MujocoContactConfig {
   double timeconst = 0.005;  // s, solref[0] (assumed, see above)
   double dampratio = 1.0;   // solref[1], 1 = critically damped
   double solimp[3] = {0.9, 0.95, 0.001};  // d_min, d_max, width (m)
-  bool elliptic_cone = false;  // false: pyramidal cone (4 edges, like the controller's pyramids)
+  // true: elliptic cone |f_t| <= mu f_n, the Simbody plant's circular Coulomb bound. false:
+  // MuJoCo's default pyramidal cone (4 edges): with it the robot fell after the 75 N forward
+  // push of 0.1 s at t = 5, 5.05, 5.1 and 5.2 s (measured with `run walk --engine mujoco`); on
+  // the elliptic cone it recovers at 5, 5.1 and 5.2 s.
+  bool elliptic_cone = true;
 };
 
 // A cart on the ground (mass `mass`, sliding friction `friction` against the ground) pulled by
