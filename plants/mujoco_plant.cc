@@ -53,7 +53,7 @@ struct MujocoPlant::Impl {
   int robot_bodies = 0;
   std::vector<double> body_mass;          // robot bodies 1..robot_bodies (bare model)
   std::vector<Eigen::Vector3d> body_com;  // body frame (bare model)
-  Eigen::Vector3d torso_com = Eigen::Vector3d::Zero();  // torso link CoM, torso frame
+  Eigen::Vector3d torso_com = Eigen::Vector3d::Zero();  // CoM of the torso body (root and fixed links), torso frame
   UrdfInertial box;
   PlantState out;
   long steps = 0;
@@ -113,7 +113,7 @@ struct MujocoPlant::Impl {
       body_mass.push_back(mm->body_mass[b]);
       body_com.push_back(Vec(mm->body_ipos + 3 * b));
     }
-    torso_com = Vec(mm->body_ipos + 3);
+    torso_com = model.bodies()[0].inertial.com;  // the torso body with the links fixed to it
 
     out.q = Eigen::VectorXd::Zero(7 + n);
     out.v = Eigen::VectorXd::Zero(6 + n);
@@ -393,15 +393,7 @@ const UrdfModel& MujocoPlant::model() const { return impl_->model; }
 const PlantConfig& MujocoPlant::config() const { return impl_->config; }
 
 void MujocoPlant::SetJointTorques(const Eigen::VectorXd& tau) {
-  const int n = num_joints();
-  if (tau.size() != n) {
-    throw std::invalid_argument("MujocoPlant::SetJointTorques: expected " + std::to_string(n) + " torques, got " +
-                                std::to_string(tau.size()));
-  }
-  for (int i = 0; i < n; ++i) {
-    const double limit = impl_->model.joint(i).effort;
-    impl_->tau[i] = std::clamp(tau[i], -limit, limit);
-  }
+  ClampJointTorques(impl_->model, tau, "MujocoPlant", &impl_->tau);
 }
 
 void MujocoPlant::SetExternalWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {

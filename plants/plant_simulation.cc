@@ -52,6 +52,15 @@ Eigen::VectorXd StandingConfiguration(const UrdfModel& model, RobotModel* kinema
   return q;
 }
 
+void ClampJointTorques(const UrdfModel& model, const Eigen::VectorXd& tau, const char* who, Eigen::VectorXd* out) {
+  const int n = model.num_joints();
+  if (tau.size() != n) {
+    throw std::invalid_argument(std::string(who) + "::SetJointTorques: expected " + std::to_string(n) +
+                                " torques, got " + std::to_string(tau.size()));
+  }
+  for (int i = 0; i < n; ++i) (*out)[i] = std::clamp(tau[i], -model.joint(i).effort, model.joint(i).effort);
+}
+
 UrdfInertial BoxInertial(const BoxConfig& config) {
   UrdfInertial box;
   const Eigen::Vector3d s = config.size;

@@ -72,6 +72,9 @@ Eigen::VectorXd StandingConfiguration(const UrdfModel& model, RobotModel* kinema
 // The joint positions every run starts from: config.initial_joint_positions, or 0 clamped into
 // each joint's limits when it is empty (InputError when its size is wrong).
 Eigen::VectorXd InitialJointPositions(const UrdfModel& model, const PlantConfig& config);
+// out = tau clamped to +/- each joint's effort limit; std::invalid_argument naming `who` when
+// tau's size is not the model's number of joints.
+void ClampJointTorques(const UrdfModel& model, const Eigen::VectorXd& tau, const char* who, Eigen::VectorXd* out);
 // The box of BoxConfig as a solid box: mass, centre and inertia about it (torso frame).
 UrdfInertial BoxInertial(const BoxConfig& box);
 // Where the cart's rope end starts (world): on the horizontal plane z = attachment_height,

@@ -585,15 +585,7 @@ const UrdfModel& SimbodyPlant::model() const { return impl_->model; }
 const PlantConfig& SimbodyPlant::config() const { return impl_->config; }
 
 void SimbodyPlant::SetJointTorques(const Eigen::VectorXd& tau) {
-  const int n = num_joints();
-  if (tau.size() != n) {
-    throw std::invalid_argument("SimbodyPlant::SetJointTorques: expected " + std::to_string(n) +
-                                " torques, got " + std::to_string(tau.size()));
-  }
-  for (int i = 0; i < n; ++i) {
-    const double limit = impl_->model.joint(i).effort;
-    impl_->inputs.tau[i] = std::clamp(tau[i], -limit, limit);
-  }
+  ClampJointTorques(impl_->model, tau, "SimbodyPlant", &impl_->inputs.tau);
 }
 
 void SimbodyPlant::SetExternalWrench(const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {

@@ -9,16 +9,12 @@
 #include <iterator>
 
 #include "systems/framework/data_path.h"
+#include "tests/apps/run_braver.h"
 
 namespace braver {
 namespace {
 
-int RunBraver(std::vector<std::string> args) {
-  args.insert(args.begin(), "braver");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  return RunApp(static_cast<int>(argv.size()), argv.data());
-}
+using braver::app_testing::RunBraver;
 
 TEST(App, UnknownNamesExitWithStatus2AndListTheValidOnes) {
   testing::internal::CaptureStderr();

@@ -9,18 +9,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/app.h"
 #include "apps/log_csv.h"
+#include "tests/apps/run_braver.h"
 
 namespace braver {
 namespace {
 
-int RunBraver(std::vector<std::string> args) {
-  args.insert(args.begin(), "braver");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  return RunApp(static_cast<int>(argv.size()), argv.data());
-}
+using braver::app_testing::RunBraver;
 
 std::string Read(const std::string& path) {
   std::ifstream in(path);
