@@ -265,17 +265,8 @@ struct MujocoPlant::Impl {
                                   std::to_string(d->time) + ")");
     }
     while (t - d->time > 1e-12) {
-      double target = t;
-      double event = std::numeric_limits<double>::infinity();
-      if (config.box.enabled) {
-        const double end = config.box.start + config.box.duration;
-        if (d->time < config.box.start - 1e-12) {
-          event = config.box.start;
-        } else if (d->time < end - 1e-12) {
-          event = end;
-        }
-        target = std::min(t, event);
-      }
+      const double event = NextBoxEvent(config.box, d->time);
+      const double target = std::min(t, event);
       Integrate(target);
       if (std::abs(target - event) <= 1e-12 && BoxAttachedAt(target + 1e-12) != (m == boxed_model.get())) {
         mjData* from = d;

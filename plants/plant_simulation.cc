@@ -61,6 +61,13 @@ void ClampJointTorques(const UrdfModel& model, const Eigen::VectorXd& tau, const
   for (int i = 0; i < n; ++i) (*out)[i] = std::clamp(tau[i], -model.joint(i).effort, model.joint(i).effort);
 }
 
+double NextBoxEvent(const BoxConfig& box, double time) {
+  if (!box.enabled) return std::numeric_limits<double>::infinity();
+  if (time < box.start - 1e-12) return box.start;
+  if (time < box.start + box.duration - 1e-12) return box.start + box.duration;
+  return std::numeric_limits<double>::infinity();
+}
+
 UrdfInertial BoxInertial(const BoxConfig& config) {
   UrdfInertial box;
   const Eigen::Vector3d s = config.size;

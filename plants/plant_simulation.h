@@ -75,6 +75,10 @@ Eigen::VectorXd InitialJointPositions(const UrdfModel& model, const PlantConfig&
 // out = tau clamped to +/- each joint's effort limit; std::invalid_argument naming `who` when
 // tau's size is not the model's number of joints.
 void ClampJointTorques(const UrdfModel& model, const Eigen::VectorXd& tau, const char* who, Eigen::VectorXd* out);
+// The first time after `time` (s) at which the box of `box` comes or goes: its start, or its end
+// once started, +infinity after its end or when it is disabled (times within 1e-12 s count as
+// reached).
+double NextBoxEvent(const BoxConfig& box, double time);
 // The box of BoxConfig as a solid box: mass, centre and inertia about it (torso frame).
 UrdfInertial BoxInertial(const BoxConfig& box);
 // Where the cart's rope end starts (world): on the horizontal plane z = attachment_height,

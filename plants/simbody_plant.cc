@@ -461,18 +461,8 @@ struct SimbodyPlant::Impl {
     }
     active->state.invalidateAllCacheAtOrAbove(Stage::Dynamics);  // the inputs changed
     while (t - active->state.getTime() > 1e-12) {
-      double target = t;
-      double event = std::numeric_limits<double>::infinity();
-      if (config.box.enabled) {
-        const double time = active->state.getTime();
-        const double end = config.box.start + config.box.duration;
-        if (time < config.box.start - 1e-12) {
-          event = config.box.start;
-        } else if (time < end - 1e-12) {
-          event = end;
-        }
-        target = std::min(t, event);
-      }
+      const double event = NextBoxEvent(config.box, active->state.getTime());
+      const double target = std::min(t, event);
       Integrate(*active, target);
       if (std::abs(target - event) <= 1e-12) {
         World* next = BoxAttachedAt(target + 1e-12) ? boxed.get() : bare.get();

@@ -162,7 +162,10 @@ TEST(WalkLoopMujoco, DraggingTheCartPullsWithItsFriction) {
   o.walk.speed = 0.1;
   o.walk.duration_s = 8.0;
   const auto variants = CompareCompensation(o);
-  ASSERT_EQ(variants.size(), 3u);
+  ASSERT_GE(variants.size(), 3u);
+  ASSERT_EQ(variants[0].name, "off");
+  ASSERT_EQ(variants[1].name, "gm10");
+  ASSERT_EQ(variants[2].name, "proposed");
   const double sin_theta = (0.38 + 0.0635 - 0.15) / 0.5, tan_theta = sin_theta / std::sqrt(1.0 - sin_theta * sin_theta);
   const double pull = 0.1 * 7.0 * 9.81 / (1.0 + 0.1 * tan_theta);
   for (const auto& v : variants) {
@@ -171,8 +174,7 @@ TEST(WalkLoopMujoco, DraggingTheCartPullsWithItsFriction) {
     EXPECT_FALSE(v.fell) << v.name;
     if (v.name != "off") EXPECT_NEAR(-v.wrench_true_mean[0], pull, 0.1 * pull) << v.name;
   }
-  EXPECT_LT(variants[1].pitch_rms_deg, variants[0].pitch_rms_deg);
-  EXPECT_LT(variants[2].pitch_rms_deg, variants[0].pitch_rms_deg);
+  for (size_t i = 1; i < variants.size(); ++i) EXPECT_LT(variants[i].pitch_rms_deg, variants[0].pitch_rms_deg) << variants[i].name;
 }
 
 }  // namespace
