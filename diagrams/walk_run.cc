@@ -52,6 +52,7 @@ WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
   const SimResult res = r.sim->AdvanceTo(o.duration_s);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.summary = SummarizeWalkRun(r.loop, *r.sim, res, o.speed, wall);
+  r.summary.engine = PlantEngineName(o.plant.engine);
   return r;
 }
 
