@@ -62,7 +62,7 @@ void PrintHelp(std::ostream& o) {
        "usage: ./braver COMMAND [options]   (./braver COMMAND --help for its options)\n\ncommands:\n";
   for (const auto& c : Commands()) o << "  " << c.name << std::string(std::max<size_t>(1, 16 - std::min<size_t>(16, std::string(c.name).size())), ' ') << c.summary << "\n";
   o << "\n  --version       print the version, the commit and the data folder\n";
-  o << "\nexit status: 0 done, 1 internal error, 2 bad arguments or input, 3 the robot fell\n";
+  o << "\nexit status: 0 done, 1 internal error, 2 bad arguments or input, 3 the robot fell, 5 the simulation diverged\n";
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ const std::vector<Scenario>& Scenarios() {
   static const std::vector<Scenario> s = {
       {"filter-demo", "sine -> noise -> low-pass (eq. 4) -> moving average (eq. 18): DIR/log.csv, DIR/filters.png",
        FilterDemoScenario},
-      {"walk", "BRAVER walking under the whole-body controller: DIR/log.csv, DIR/summary.json (exit 3 if it fell)",
+      {"walk", "BRAVER walking under the whole-body controller: DIR/log.csv, DIR/summary.json (exit 3 if it fell, 5 if the physics diverged)",
        WalkScenario},
       {"drop", "BRAVER on a vertical gantry dropped 2 cm onto the ground, joint PD stance hold: DIR/log.csv, DIR/summary.json",
        DropScenario},

@@ -124,7 +124,8 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::ofstream(out + "/summary.json") << SummaryJson(o, r);
   std::cout << "replay: " << ReplayPage::WriteForRun(out, o.plant.urdf_path) << " (open it in a browser)\n";
   std::cout << "wrote " << log << " and " << out << "/summary.json"
-            << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "") << "\n";
+            << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "")
+            << (r.summary.diverged ? " (the simulation diverged: " + r.summary.reason + ")" : "") << "\n";
   if (plot) {
     WritePlots(log, out);
     std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";
@@ -135,7 +136,7 @@ int WalkScenario(const std::vector<std::string>& args) {
     }
     if (Plot(log, out + "/estimates.png", {f, fy, tx}, "estimates against the truth")) std::cout << "wrote " << out << "/estimates.png\n";
   }
-  return r.summary.fell ? 3 : 0;
+  return r.summary.diverged ? 5 : r.summary.fell ? 3 : 0;
 }
 
 int WalkDemo(const std::vector<std::string>& args) {

@@ -31,7 +31,7 @@ std::vector<CompensationVariant> CompareCompensation(const CompensationCompariso
     const WalkResult result = RunWalk(w);
     const LogSink& log = *result.loop.log;
     const Context& ctx = result.log_context();
-    r.fell = result.summary.fell;
+    r.fell = result.summary.fell || result.summary.diverged;
     r.summary = result.summary;
     constexpr double kDeg = 180.0 / std::numbers::pi;
     r.pitch_rms_deg = kDeg * LogRms(log, ctx, "pitch", 0.0, o.t0_s);

@@ -45,7 +45,7 @@ ObserverComparison CompareObservers(const ObserverComparisonOptions& o) {
     w.imu.gyro_noise_stddev.setConstant(o.gyro_noise);
     w.imu.seed = o.first_seed + static_cast<unsigned long>(r);
     const WalkResult result = RunWalk(w);
-    if (result.summary.fell) ++c.falls;
+    if (result.summary.fell || result.summary.diverged) ++c.falls;
     for (auto& s : c.scores) {
       const double e = LogRmse(*result.loop.log, result.log_context(), ObserverColumn(c.estimate_pattern, s.name), c.truth_column, o.t0_s);
       s.mse.push_back(e * e);

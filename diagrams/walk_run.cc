@@ -9,6 +9,15 @@
 namespace braver {
 
 void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits) {
+  // Checked before the fall: a diverged plant's state may be anything.
+  sim.AddStopCondition(
+      "diverged",
+      [&plant](const DiagramContext& c) -> std::optional<std::string> {
+        const std::string& why = plant.Divergence(c.Of(plant));
+        if (why.empty()) return std::nullopt;
+        return why;
+      },
+      4);
   sim.AddStopCondition(
       "fell",
       [&plant, limits](const DiagramContext& c) -> std::optional<std::string> {
@@ -32,7 +41,8 @@ void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits&
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& res,
                              double commanded_speed, double wall) {
   WalkSummary summary = SummarizeWalk(*loop.log, sim.context().Of(*loop.log), commanded_speed);
-  summary.fell = res.stopped;
+  summary.diverged = res.stopped && res.reason.rfind("diverged", 0) == 0;
+  summary.fell = res.stopped && !summary.diverged;
   summary.fall_time_s = res.stopped ? res.time : -1.0;
   summary.reason = res.reason;
   summary.duration_s = res.time;

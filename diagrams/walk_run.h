@@ -1,6 +1,8 @@
 #pragma once
-// RunWalk: builds the walking loop, runs it with the fall detector (torso origin below
-// min_height or |roll|, |pitch| above max_tilt), and summarizes it. Used by the apps and the
+// RunWalk: builds the walking loop, runs it with the divergence detector (the plant's
+// Divergence(): a non-finite input or state, a failed integrator step; summary.diverged) and the
+// fall detector (torso origin below min_height or |roll|, |pitch| above max_tilt; summary.fell),
+// and summarizes it. Used by the apps and the
 // closed-loop tests.
 #include <string>
 
@@ -25,7 +27,8 @@ struct WalkResult {
 WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {});
 
 // The pieces of RunWalk, for callers that step the loop themselves (the Python module):
-// the fall detector as a stop condition "fell" (checked every 4 base steps), and the summary of
+// the divergence and fall detectors as stop conditions "diverged" and "fell" (checked every 4
+// base steps), and the summary of
 // a run that ended with `result` after `wall_s` seconds of wall time.
 void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits = {});
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& result,

@@ -47,6 +47,7 @@ std::string ToJson(const WalkSummary& s) {
   o << "{\n"
     << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n"
     << "  \"fall_time_s\": " << (s.fell ? Num(s.fall_time_s) : "null") << ",\n"
+    << "  \"diverged\": " << (s.diverged ? "true" : "false") << ",\n"
     << "  \"reason\": \"" << reason << "\",\n"
     << "  \"duration_s\": " << Num(s.duration_s) << ",\n"
     << "  \"mean_speed_x\": " << Num(s.mean_speed_x) << ",\n"

@@ -11,6 +11,7 @@ namespace braver {
 struct WalkSummary {
   bool fell = false;
   double fall_time_s = -1.0;     // s, -1 if it did not fall
+  bool diverged = false;         // the physics diverged (the reason says when and what)
   std::string reason;            // why the run ended early ("" if it completed)
   double duration_s = 0.0;       // simulated time, s
   double mean_speed_x = 0.0;     // m/s, (x(end) - x(settle)) / (t(end) - settle)

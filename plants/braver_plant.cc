@@ -1,6 +1,8 @@
 #include "plants/braver_plant.h"
 
 #include <cmath>
+#include <cstdio>
+#include <exception>
 
 namespace braver {
 
@@ -25,7 +27,7 @@ BraverPlant::BraverPlant(std::string name, const PlantConfig& config, double per
   external_wrench_ = DeclareOutput<V6>("external_wrench", "N, N m", &BraverPlant::CalcWrench, {});
   plant_state_ = DeclareOutput<PlantStateView>("plant_state", "", &BraverPlant::CalcView, {});
   sim_ = DeclareState<Sim>("simulation", [this] {
-    return Sim{std::make_unique<SimbodyPlant>(config_), Eigen::VectorXd::Zero(6)};
+    return Sim{std::make_unique<SimbodyPlant>(config_), Eigen::VectorXd::Zero(6), std::string()};
   });
 }
 
@@ -34,14 +36,48 @@ void BraverPlant::Initialize(Context& ctx) const {
   s.plant->SetJointTorques(Eigen::VectorXd::Zero(6));
   s.plant->SetExternalWrench(Eigen::Matrix<double, 6, 1>::Zero());
   s.plant->SetState(0.0, q0_, v0_);
+  s.divergence.clear();
+}
+
+namespace {
+// One line: exception texts (Simbody's) span several.
+std::string OneLine(const std::string& text) {
+  std::string line;
+  for (char c : text) {
+    const bool space = c == '\n' || c == '\r' || c == '\t' || c == ' ';
+    if (space && (line.empty() || line.back() == ' ')) continue;
+    line += space ? ' ' : c;
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+}  // namespace
+
+void BraverPlant::SetDivergence(Sim& s, double t, const Eigen::Matrix<double, 6, 1>& w, const std::string& what) const {
+  char head[40], tail[160];
+  std::snprintf(head, sizeof head, "at t = %.4f s ", t);
+  std::snprintf(tail, sizeof tail, " (external force |f| = %.3g N, torque |tau| = %.3g N m, joint torques |tau_j| = %.3g N m)",
+                w.head<3>().norm(), w.tail<3>().norm(), s.tau.norm());
+  s.divergence = head + what + tail;
 }
 
 void BraverPlant::Update(Context& ctx) const {
   Sim& s = ctx.mutable_state(sim_);
+  if (!s.divergence.empty()) return;  // diverged: integrate no further
   s.tau = ctx.input(tau_);
+  const Eigen::Matrix<double, 6, 1>& wrench = ctx.input(wrench_);
+  if (!s.tau.allFinite()) return SetDivergence(s, ctx.time(), wrench, "the joint torque input is not finite");
+  if (!wrench.allFinite()) return SetDivergence(s, ctx.time(), wrench, "the external wrench input is not finite");
   s.plant->SetJointTorques(s.tau);
-  s.plant->SetExternalWrench(ctx.input(wrench_));
-  s.plant->AdvanceTo(ctx.time() + period_);
+  s.plant->SetExternalWrench(wrench);
+  try {
+    s.plant->AdvanceTo(ctx.time() + period_);
+  } catch (const std::exception& e) {
+    return SetDivergence(s, ctx.time(), wrench, "the integrator failed (" + OneLine(e.what()) + ")");
+  }
+  const PlantState& p = s.plant->state();
+  if (!p.q.allFinite()) return SetDivergence(s, ctx.time() + period_, wrench, "the generalized positions q became non-finite");
+  if (!p.v.allFinite()) return SetDivergence(s, ctx.time() + period_, wrench, "the generalized velocities v became non-finite");
 }
 
 void BraverPlant::CalcState(const Context& ctx, RobotState* out) const {

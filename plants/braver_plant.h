@@ -6,6 +6,11 @@
 // state (no feedthrough), so a controller fed by them and feeding it closes the loop without an
 // algebraic loop.
 //
+// Divergence: when an input is not finite, the integrator throws (e.g. Simbody's "Inertia matrix
+// contains a NaN" under a 1e12 N push) or the state it reaches is not finite, the plant stops
+// integrating (its outputs keep the state reached) and Divergence() says when and what went
+// wrong; a stop condition ends the run with it (diagrams/walk_run.h). Nothing is thrown.
+//
 // Ports:
 //   inputs  tau              Vector<6>   joint torques (N m, q order; clamped to the URDF limits), default 0
 //           wrench           Vector<6>   external wrench at the torso CoM [force N; torque N m], world, default 0
@@ -44,6 +49,9 @@ class BraverPlant final : public System {
 
   void Initialize(Context& ctx) const override;
   void Update(Context& ctx) const override;
+  // Why the simulation in `ctx` diverged ("" while it has not), e.g. "at t = 0.502 s the
+  // integrator failed (Inertia matrix contains a NaN) with the external force |f| = 1e+12 N".
+  const std::string& Divergence(const Context& ctx) const { return ctx.state(sim_).divergence; }
   // The simulation inside a Context (for tests and energy checks).
   const SimbodyPlant& plant(const Context& ctx) const { return *ctx.state(sim_).plant; }
 
@@ -51,6 +59,7 @@ class BraverPlant final : public System {
   struct Sim {
     std::unique_ptr<SimbodyPlant> plant;
     Eigen::VectorXd tau;  // preallocated (6)
+    std::string divergence;  // "" until the simulation diverged
   };
   StateIndex<Sim> sim_;
 
@@ -60,6 +69,7 @@ class BraverPlant final : public System {
   void CalcContact(const Context& ctx, ContactTruth* out) const;
   void CalcWrench(const Context& ctx, Eigen::Matrix<double, 6, 1>* out) const;
   void CalcView(const Context& ctx, PlantStateView* out) const;
+  void SetDivergence(Sim& s, double t, const Eigen::Matrix<double, 6, 1>& wrench, const std::string& what) const;
 
   PlantConfig config_;
   double period_;

@@ -145,6 +145,21 @@ TEST(App, DemoTakesTheCallersOutAndDuration) {
   EXPECT_THAT(text, testing::HasSubstr("\"duration_s\": 1"));
 }
 
+// A push no robot survives (1e12 N) makes the physics diverge: exit 5 (not an internal error),
+// summary.json says when and what.
+TEST(App, ADivergingRunExitsWith5AndSaysWhy) {
+  const std::string dir = testing::TempDir() + "/app_diverge";
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(RunBraver({"run", "walk", "--duration", "1", "--disturbance", "force:x:pulse:amp=1e12:start=0.5:duration=0.1", "--out", dir}), 5);
+  EXPECT_THAT(testing::internal::GetCapturedStdout(), testing::HasSubstr("the simulation diverged"));
+  std::ifstream summary(dir + "/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, testing::HasSubstr("\"fell\": false"));
+  EXPECT_THAT(text, testing::HasSubstr("\"diverged\": true"));
+  EXPECT_THAT(text, testing::HasSubstr("\"reason\": \"diverged: at t = 0.5"));
+  EXPECT_THAT(text, testing::HasSubstr("external force |f| = 1e+12 N"));
+}
+
 TEST(App, FilterDemoWritesItsLog) {
   const std::string dir = testing::TempDir() + "/app_filter_demo";
   testing::internal::CaptureStdout();
