@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "systems/framework/input_error.h"
+#include "systems/controllers/controller_config_check.h"
 #include "systems/controllers/controller_params.h"
 #include "systems/framework/params.h"
 #include "systems/framework/data_path.h"
@@ -49,6 +50,11 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
     const Params p = Section(root, key, source);
     read(p);
     p.CheckAllUsed();
+  }
+  try {
+    CheckControllerConfig(*c, kControllerBaseStepS);
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
   }
 }
 

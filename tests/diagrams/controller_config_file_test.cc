@@ -89,6 +89,27 @@ TEST(ControllerConfigFile, UnknownKeysAndWrongTypesAreNamed) {
   EXPECT_THROW(LoadControllerConfig("/nonexistent.yaml", &c), InputError);
 }
 
+// A value out of range is reported at load, naming the file and the key (not later by the block
+// that receives it, e.g. "plant 'plant': period must be > 0 s").
+TEST(ControllerConfigFile, OutOfRangeValuesNameTheFileAndTheKey) {
+  EXPECT_THAT(ErrorOf("period_s: 0\n"), HasSubstr("c.yaml: period_s must be in (0, 0.1] s"));
+  EXPECT_THAT(ErrorOf("period_s: 0.0013\n"), HasSubstr("c.yaml: period_s must be an integer multiple of the 0.5 ms base step, got 0.0013"));
+  EXPECT_THAT(ErrorOf("gait: {cycle_s: -1}\n"), HasSubstr("c.yaml: section 'gait': gait: cycle_s must be > 0 s"));
+  EXPECT_THAT(ErrorOf("gait: {duty: 0.4}\n"), HasSubstr("c.yaml: section 'gait': gait: duty must be in (0.5, 1)"));
+  EXPECT_THAT(ErrorOf("foot_placement: {max_step: 0}\n"), HasSubstr("c.yaml: section 'foot_placement': foot placement: max_step"));
+  EXPECT_THAT(ErrorOf("trunk: {mu: 0}\n"), HasSubstr("c.yaml: section 'trunk': trunk planner: need mu > 0"));
+  EXPECT_THAT(ErrorOf("trunk: {kp_com: [1, -2, 3]}\n"), HasSubstr("c.yaml: trunk: kp_com must be >= 0, got -2 (entry 1)"));
+  EXPECT_THAT(ErrorOf("swing_height: 0.5\n"), HasSubstr("c.yaml: swing_height: swing trajectory: lift height must be in [0, 0.3) m"));
+  EXPECT_THAT(ErrorOf("kinwbc_max_step: 0\n"), HasSubstr("c.yaml: kinwbc_max_step: KinWBC: max_step must be > 0 rad"));
+  EXPECT_THAT(ErrorOf("tasks: {damping: 0}\n"), HasSubstr("c.yaml: tasks: damping must be > 0, got 0"));
+  EXPECT_THAT(ErrorOf("torque_qp: {w_eps: -1}\n"), HasSubstr("c.yaml: torque_qp: w_eps must be > 0, got -1"));
+  EXPECT_THAT(ErrorOf("torque_qp: {w2: 0}\n"), HasSubstr("c.yaml: torque_qp: w2 must be > 0, got 0 (entry 0)"));
+  EXPECT_THAT(ErrorOf("joint_feedback: {kd_swing: -0.5}\n"), HasSubstr("c.yaml: joint_feedback: kd_swing must be >= 0"));
+  EXPECT_THAT(ErrorOf("period_s: .nan\n"), HasSubstr("c.yaml: parameter 'period_s' must be finite"));
+  // The shipped values pass.
+  EXPECT_EQ(ErrorOf("period_s: 0.004\n"), "(no error)");
+}
+
 TEST(ControllerConfigFile, PartialFilesOverrideOnlyTheirKeys) {
   ControllerConfig c;
   LoadControllerConfigText("foot_placement: {k_v: 0.2}\n", "c.yaml", &c);
