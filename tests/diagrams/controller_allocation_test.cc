@@ -1,5 +1,5 @@
-// The walking controller's 500 Hz tick allocates nothing on the heap: global operator new is
-// replaced and counted while the controller runs on recorded walking states (after a warm-up
+// The walking controller's 500 Hz tick allocates nothing on the heap: malloc and its relatives
+// (tests/allocation_counter.h) are counted while the controller runs on recorded walking states (after a warm-up
 // that sizes everything).
 #include <gtest/gtest.h>
 
@@ -19,6 +19,7 @@ namespace braver {
 namespace {
 
 TEST(ControllerAllocation, ControllerTickOnRecordedWalkingStatesAllocatesNothing) {
+  test::ExpectCounterSeesEveryAllocator();  // the counter sees malloc & co., new and Eigen
   WalkOptions o;
   const std::vector<RobotState> states = RecordWalkStates(o, 4.0);
   const RobotModel model(UrdfModel::BraverUrdfPath());

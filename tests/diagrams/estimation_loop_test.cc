@@ -9,6 +9,7 @@
 #include "diagrams/estimate_error.h"
 #include "diagrams/observer_comparison.h"
 #include "diagrams/walk_run.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -88,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(ForceAndTorque, SineTracking, ::testing::Values(kForce,
 TEST(EstimationLoop, CompensationReducesTheLateralTrackingError) {
   double rms[2];
   for (int on = 0; on < 2; ++on) {
-    WalkOptions o = Walk(20.0, {"force:y:step:amp=10:start=2"});
+    WalkOptions o = Walk(test::TestDuration(20.0, 8.0), {"force:y:step:amp=10:start=2"});
     o.compensation = on == 1;
     const WalkResult r = RunWalk(o);
     ASSERT_FALSE(r.summary.fell) << r.summary.reason;
@@ -100,7 +101,7 @@ TEST(EstimationLoop, CompensationReducesTheLateralTrackingError) {
 }
 
 TEST(EstimationLoop, WalksOnTheEstimatedState) {
-  WalkOptions o = Walk(30.0, {});
+  WalkOptions o = Walk(test::TestDuration(30.0, 10.0), {});
   o.estimated_state = true;
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;

@@ -5,6 +5,9 @@
 
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
+#include "systems/framework/simulator.h"
+#include "tests/allocation_counter.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -17,7 +20,7 @@ WalkOptions Options(double speed, double duration) {
 }
 
 TEST(WalkLoop, WalksAtFiveCentimetresPerSecondForThirtySeconds) {
-  const WalkResult r = RunWalk(Options(0.05, 30.0));
+  const WalkResult r = RunWalk(Options(0.05, test::TestDuration(30.0, 10.0)));  // 30 s (sanitizers: shorter)
   const WalkSummary& s = r.summary;
   EXPECT_FALSE(s.fell) << s.reason;
   EXPECT_NEAR(s.mean_speed_x, 0.05, 0.02);
@@ -30,20 +33,20 @@ TEST(WalkLoop, WalksAtFiveCentimetresPerSecondForThirtySeconds) {
 }
 
 TEST(WalkLoop, SteppingInPlaceDriftsLittle) {
-  const WalkResult r = RunWalk(Options(0.0, 30.0));
+  const WalkResult r = RunWalk(Options(0.0, test::TestDuration(30.0, 10.0)));
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_LE(r.summary.drift_x_m, 0.25);
   EXPECT_LE(r.summary.lateral_drift_m, 0.25);
 }
 
 TEST(WalkLoop, WalksAtThirtyCentimetresPerSecond) {
-  const WalkResult r = RunWalk(Options(0.3, 20.0));
+  const WalkResult r = RunWalk(Options(0.3, test::TestDuration(20.0, 8.0)));
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_NEAR(r.summary.mean_speed_x, 0.3, 0.05);
 }
 
 TEST(WalkLoop, ConstantLateralForceOfTenNewtons) {
-  WalkOptions o = Options(0.05, 20.0);
+  WalkOptions o = Options(0.05, test::TestDuration(20.0, 8.0));
   o.disturbances = DisturbanceSpec::ParseAll({"force:y:step:amp=10"});
   const WalkResult r = RunWalk(o);
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
@@ -103,6 +106,26 @@ TEST_P(PushAtEveryPhase, IsRecoveredWithinTheHardwareTime) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, PushAtEveryPhase, ::testing::Values(PushCase{'x', 60.0, 0.75}, PushCase{'y', 65.0, 0.8}));
+
+// The whole walking loop (plant, sensors, estimators, controller, telemetry, log) allocates only
+// what Simbody's forward dynamics allocates (temporaries inside the library, see
+// tests/plants/braver_plant_test.cc; the controller and the estimators allocate nothing, their
+// own tests): measured 5000 per simulated second (10 per 2 ms tick); at most that, every second.
+TEST(WalkLoop, AllocatesNoMoreThanTheSimbodyPlantDoes) {
+  test::ExpectCounterSeesEveryAllocator();
+  WalkOptions o = Options(0.1, 6.0);
+  o.observers = {"proposed", "gm:10"};
+  const WalkLoop loop = BuildWalkLoop(o);
+  Simulator sim(*loop.diagram);
+  sim.AdvanceTo(1.0);
+  for (int s = 2; s <= 6; ++s) {
+    const long before = test::AllocationCount();
+    sim.AdvanceTo(s);
+    const long n = test::AllocationCount() - before;
+    std::printf("[ measured ] walking second %d: %ld heap allocations (Simbody's forward dynamics)\n", s, n);
+    EXPECT_LE(n, 5000) << "second " << s;
+  }
+}
 
 TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
   WalkOptions o = Options(0.05, 3.0);

@@ -1,6 +1,7 @@
 // Ticking every estimator block (the proposed estimator diagram, the GM baseline, the low-lag
-// estimator, the base state estimator) allocates nothing on the heap: global operator new is replaced in this test binary
-// and counted around AdvanceTo. Also prints the cost of one 500 Hz tick of the estimators.
+// estimator, the base state estimator) allocates nothing on the heap: malloc and its relatives
+// (so operator new and Eigen too) are counted around AdvanceTo (tests/allocation_counter.h).
+// Also prints the cost of one 500 Hz tick of the estimators.
 #include <gtest/gtest.h>
 
 #include "tests/allocation_counter.h"
@@ -55,6 +56,7 @@ GaitState Gait(double t) {
 }
 
 TEST(Estimators, TicksAllocateNothing) {
+  test::ExpectCounterSeesEveryAllocator();  // the counter sees malloc & co., new and Eigen
   RobotModel model(UrdfModel::FromFile(UrdfModel::BraverUrdfPath()));
   DiagramBuilder b("all");
   auto& state = b.Add<FunctionSource<RobotState>>("state", Motion);

@@ -1,5 +1,5 @@
-// Proves that stepping a built diagram allocates nothing on the heap: global operator new is
-// replaced in this test binary and counted around AdvanceTo.
+// Proves that stepping a built diagram allocates nothing on the heap: malloc and its relatives
+// (so operator new and Eigen too) are counted around AdvanceTo (tests/allocation_counter.h).
 #include <gtest/gtest.h>
 
 #include "tests/allocation_counter.h"
@@ -18,6 +18,7 @@ namespace braver {
 namespace {
 
 TEST(SimulatorAllocation, TwentyBlockDiagramTicksWithoutHeapAllocation) {
+  test::ExpectCounterSeesEveryAllocator();  // the counter sees malloc & co., new and Eigen
   using V12 = Eigen::Matrix<double, 12, 1>;
   DiagramBuilder b("twenty");
   auto& clock = b.Add<test::Clock>("clock");  // 1 block

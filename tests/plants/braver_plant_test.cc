@@ -5,7 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
+
+#include "tests/allocation_counter.h"
 
 namespace braver {
 namespace {
@@ -15,22 +19,31 @@ using V6 = Eigen::Matrix<double, 6, 1>;
 
 // The plant driven directly through a Context: inputs held in members, one Update per 2 ms.
 struct Rig {
-  static PlantConfig Config() {
+  static PlantConfig Config(Gantry gantry) {
     PlantConfig c;
     c.initial_joint_positions = BraverNominalStance();
+    c.gantry = gantry;
     return c;
   }
-  BraverPlant plant{"plant", Config(), 2e-3};
-  double time = 0.0;
-  V6 tau = V6::Zero(), wrench = V6::Zero();
-  Context ctx{plant, &time};
-  Rig() {
+  explicit Rig(Gantry gantry = Gantry::kNone) : plant("plant", Config(gantry), 2e-3) {
     ctx.set_input_source(plant.tau().index, &tau);
     ctx.set_input_source(plant.wrench().index, &wrench);
     plant.Initialize(ctx);
   }
+  BraverPlant plant;
+  double time = 0.0;
+  V6 tau = V6::Zero(), wrench = V6::Zero();
+  Context ctx{plant, &time};
+  // With `hold`, tau = hold_bias + 60 (q_nominal - q) - 1 qd on the joints (the drop scenario's
+  // stance PD), so that the robot stands.
+  bool hold = false;
+  V6 hold_bias = V6::Zero();
   void Step(int n) {
     for (int k = 0; k < n; ++k) {
+      if (hold) {
+        const PlantState& x = plant.plant(ctx).state();
+        tau = hold_bias + 60.0 * (BraverNominalStance() - x.q.tail<6>()) - 1.0 * x.v.tail<6>();
+      }
       plant.Update(ctx);
       time += 2e-3;
     }
@@ -78,6 +91,34 @@ TEST(BraverPlant, AnAbsurdPushDivergesWithTheTimeAndTheWrench) {
   control.Step(50);
   EXPECT_EQ(control.plant.Divergence(control.ctx), "");
   EXPECT_TRUE(control.plant.plant(control.ctx).state().v.allFinite());
+}
+
+// The plant's 2 ms step on the tick path, standing on a vertical gantry under the stance PD.
+// Simbody's forward dynamics (realize(Acceleration): calcTreeForwardDynamicsOperator) builds
+// temporary SimTK::Vectors on the heap (a handle and its data) inside the library, 11 per 2 ms
+// step as measured here (4 semi-explicit Euler steps and the outputs' accelerations); none are
+// ours. Asserted: the same count in every stretch of the run (no growth) and at most 12.
+TEST(BraverPlant, AllocatesOnlySimbodysTemporariesPerStep) {
+  test::ExpectCounterSeesEveryAllocator();
+  Rig r(Gantry::kVerticalOnly);
+  r.hold = true;
+  r.Step(50);  // warm-up: contact made, every cache sized
+  long halves[2];
+  for (long& count : halves) {
+    const long before = test::AllocationCount();
+    for (int k = 0; k < 250; ++k) {
+      r.hold_bias.setConstant(2.0 * std::sin(0.05 * k));
+      r.wrench[1] = 5.0 * std::cos(0.02 * k);
+      r.Step(1);
+    }
+    count = test::AllocationCount() - before;
+  }
+  std::printf("[ measured ] heap allocations per 2 ms plant step (inside Simbody's forward dynamics): %.2f, then %.2f\n",
+              halves[0] / 250.0, halves[1] / 250.0);
+  EXPECT_EQ(halves[0], halves[1]);
+  EXPECT_LE(halves[1], 250 * 12);
+  EXPECT_EQ(r.plant.Divergence(r.ctx), "");
+  EXPECT_GT(r.plant.plant(r.ctx).state().q[2], 0.3);  // still standing
 }
 
 }  // namespace

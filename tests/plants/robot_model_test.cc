@@ -10,27 +10,9 @@
 #include <new>
 #include <random>
 
+#include "tests/allocation_counter.h"
 #include "tests/plants/mujoco_reference.h"
 #include "systems/framework/data_path.h"
-
-// Counts every global operator new in this test binary (for the allocation test).
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace braver {
 namespace {
@@ -113,18 +95,19 @@ INSTANTIATE_TEST_SUITE_P(Models, RobotModelVsMujoco,
                          ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf"));
 
 TEST(RobotModelTest, UpdateDoesNotAllocate) {
+  test::ExpectCounterSeesEveryAllocator();
   RobotModel model(UrdfModel::BraverUrdfPath());
   std::mt19937 gen(7);
   std::vector<Eigen::VectorXd> qs(50), vs(50);
   for (int i = 0; i < 50; ++i) RandomState(model, &gen, &qs[i], &vs[i]);
   model.Update(qs[0], vs[0]);
-  const long before = g_allocations.load();
+  const long before = test::AllocationCount();
   double sink = 0.0;
   for (int k = 0; k < 1000; ++k) {
     model.Update(qs[k % 50], vs[k % 50]);
     sink += model.mass_matrix()(0, 0) + model.foot_jacobian(1)(2, 8) + model.com_position().z();
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::AllocationCount() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -1,5 +1,5 @@
-// Ticking a diagram made of every primitive block allocates nothing on the heap: global operator
-// new is replaced in this test binary and counted around AdvanceTo.
+// Ticking a diagram made of every primitive block allocates nothing on the heap: malloc and its
+// relatives (so operator new and Eigen too) are counted around AdvanceTo (tests/allocation_counter.h).
 #include <gtest/gtest.h>
 
 #include "tests/allocation_counter.h"
@@ -32,6 +32,7 @@ namespace {
 using V3 = Eigen::Vector3d;
 
 TEST(Primitives, TicksAllocateNothing) {
+  test::ExpectCounterSeesEveryAllocator();  // the counter sees malloc & co., new and Eigen
   DiagramBuilder b;
   auto& sine = b.Add<SineSource<3>>("sine", V3(1, 2, 3), V3(2.5, 2.5, 2.5));
   auto& step = b.Add<StepSource<3>>("step", V3::Ones(), 0.1);

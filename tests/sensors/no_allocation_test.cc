@@ -1,6 +1,6 @@
 // Ticking the sensor blocks (with noise and quantization) and logging their samples allocates
-// nothing on the heap: global operator new is replaced in this test binary and counted around
-// AdvanceTo.
+// nothing on the heap: malloc and its relatives (so operator new and Eigen too) are counted
+// around AdvanceTo (tests/allocation_counter.h).
 #include <gtest/gtest.h>
 
 #include "tests/allocation_counter.h"
@@ -49,6 +49,7 @@ class MotionSource final : public System {
 };
 
 TEST(Sensors, TicksAllocateNothing) {
+  test::ExpectCounterSeesEveryAllocator();  // the counter sees malloc & co., new and Eigen
   ImuConfig ic;
   ic.gyro_noise_stddev.setConstant(0.1);
   ic.accel_noise_stddev.setConstant(0.2);

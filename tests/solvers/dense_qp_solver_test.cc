@@ -12,61 +12,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"
 #include "tests/solvers/random_qp.h"
-
-// ---------------------------------------------------------------------------------------------
-// Allocation counting for the whole test binary. Global operator new is replaced (it catches
-// std::vector and std::string growth); Eigen allocates with std::malloc, not operator new, so
-// malloc and its relatives are interposed too (forwarding to glibc's own implementation).
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_malloc_calls{0};
-void CountMalloc() {
-  if (g_counting.load(std::memory_order_relaxed)) g_malloc_calls.fetch_add(1);
-}
-}  // namespace
-
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* ptr, size_t size);
-void* __libc_memalign(size_t alignment, size_t size);
-void __libc_free(void* ptr);
-
-void* malloc(size_t size) noexcept {
-  CountMalloc();
-  return __libc_malloc(size);
-}
-void* calloc(size_t count, size_t size) noexcept {
-  CountMalloc();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* ptr, size_t size) noexcept {
-  CountMalloc();
-  return __libc_realloc(ptr, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) noexcept {
-  CountMalloc();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** ptr, size_t alignment, size_t size) noexcept {
-  CountMalloc();
-  *ptr = __libc_memalign(alignment, size);
-  return *ptr != nullptr ? 0 : ENOMEM;
-}
-}  // extern "C"
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1);
-  if (void* p = __libc_malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { __libc_free(p); }
-void operator delete[](void* p) noexcept { __libc_free(p); }
-void operator delete(void* p, std::size_t) noexcept { __libc_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { __libc_free(p); }
 
 namespace braver {
 namespace {
@@ -76,18 +23,16 @@ using testing::InfeasibleKind;
 using testing::kInf;
 using ::testing::HasSubstr;
 
-// Counts allocations (operator new and malloc family) during its lifetime.
+// Counts allocations (malloc and its relatives, so operator new and Eigen too) from its
+// construction to Stop().
 class AllocationCounter {
  public:
-  AllocationCounter() {
-    g_new_calls = 0;
-    g_malloc_calls = 0;
-    g_counting = true;
-  }
-  ~AllocationCounter() { Stop(); }
-  void Stop() { g_counting = false; }
-  long new_calls() const { return g_new_calls; }
-  long malloc_calls() const { return g_malloc_calls; }
+  AllocationCounter() : start_(test::AllocationCount()) {}
+  void Stop() { stop_ = test::AllocationCount(); }
+  long calls() const { return stop_ - start_; }
+
+ private:
+  long start_, stop_ = -1;
 };
 
 // The KKT conditions of `p` at the solver's solution, within `tol` relative to the data scale.
@@ -446,26 +391,23 @@ TEST(DenseQpSolverTest, RepeatedSameSizeSolvesDoNotAllocate) {
     }
     counter.Stop();
     EXPECT_EQ(solved, 300);
-    EXPECT_EQ(counter.new_calls(), 0) << "warm_start = " << warm_start;
-    EXPECT_EQ(counter.malloc_calls(), 0) << "warm_start = " << warm_start;
+    EXPECT_EQ(counter.calls(), 0) << "warm_start = " << warm_start;
     // A new size re-sizes the workspace: the counter sees the solver's own allocations.
     const QpProblem bigger = testing::RandomFeasibleQp(rng, 31, 6, 20);
     AllocationCounter resize_counter;
     solver.Solve(bigger, &x);
     resize_counter.Stop();
-    EXPECT_GT(resize_counter.malloc_calls(), 0);
+    EXPECT_GT(resize_counter.calls(), 0);
   }
 }
 
 TEST(DenseQpSolverTest, AllocationCounterSeesEigenAndStdAllocations) {
+  test::ExpectCounterSeesEveryAllocator();
   AllocationCounter counter;
-  Eigen::VectorXd v(100);
   std::vector<int>* w = new std::vector<int>(10);
   counter.Stop();
   delete w;
-  EXPECT_GE(counter.malloc_calls(), 1);  // Eigen -> malloc
-  EXPECT_GE(counter.new_calls(), 2);     // new vector, its storage
-  v.setZero();
+  EXPECT_GE(counter.calls(), 2);  // new vector, its storage
 }
 
 }  // namespace

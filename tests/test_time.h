@@ -1,0 +1,34 @@
+#pragma once
+// Simulated durations of the closed-loop tests under BRAVER_TEST_TIME_SCALE (0 < s <= 1,
+// default 1). The sanitizer pass (scripts/test-sanitize) sets 0.5: every test still runs, the
+// long walks run for the scaled time, and never for less than what their claim needs
+// (`min_s`: e.g. a push test's settle time, push and recovery window). A malformed value aborts
+// the test binary with a message naming the variable.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace braver::test {
+
+inline double TestTimeScale() {
+  static const double scale = [] {
+    const char* text = std::getenv("BRAVER_TEST_TIME_SCALE");
+    if (text == nullptr || *text == '\0') return 1.0;
+    char* end = nullptr;
+    const double s = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !(s > 0.0 && s <= 1.0)) {
+      std::fprintf(stderr, "BRAVER_TEST_TIME_SCALE must be a number in (0, 1], got '%s'\n", text);
+      std::exit(2);
+    }
+    return s;
+  }();
+  return scale;
+}
+
+// full_s scaled by TestTimeScale(), at least min_s (s).
+inline double TestDuration(double full_s, double min_s) {
+  const double t = full_s * TestTimeScale();
+  return t < min_s ? min_s : t;
+}
+
+}  // namespace braver::test
