@@ -344,7 +344,7 @@ Vector2d Rk4Lip(Vector2d x, double omega, double t, int n = 2000) {
 
 TEST(FootPlacement, LipPredictionIsTheSolutionOfThePendulum) {
   for (const double omega : {4.4, 5.1}) {
-    for (const Vector2d x0 : {Vector2d(0.12, -0.3), Vector2d(-0.05, 0.8), Vector2d(0.0, 0.0)}) {
+    for (const Vector2d& x0 : {Vector2d(0.12, -0.3), Vector2d(-0.05, 0.8), Vector2d(0.0, 0.0)}) {
       for (const double t : {0.0, 0.05, 0.18}) {
         EXPECT_LT((FootPlacement::LipPredict(x0(0), x0(1), omega, t) - Rk4Lip(x0, omega, t)).norm(), 1e-12);
       }

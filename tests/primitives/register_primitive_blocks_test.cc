@@ -68,7 +68,9 @@ TEST(RegisterPrimitiveBlocks, BuildsEveryTypeAtEverySupportedSize) {
         EXPECT_EQ(s->input_info(0).type_name, vec);
       } else {
         EXPECT_EQ(s->output_info(s->FindOutput("y")).type_name, vec) << type;
-        if (s->num_inputs() > 0) EXPECT_EQ(s->input_info(0).type_name, vec) << type;
+        if (s->num_inputs() > 0) {
+          EXPECT_EQ(s->input_info(0).type_name, vec) << type;
+        }
       }
     }
   }
