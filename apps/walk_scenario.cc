@@ -95,7 +95,13 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,lowlag,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
   app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
   app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
+  bool realtime = false;
+  int rt_priority = 0;
+  app.add_flag("--realtime", realtime, "pace the 500 Hz controller tick against the wall clock (latency, jitter and deadline misses in summary.json)");
+  app.add_option("--rt-priority", rt_priority, "with --realtime: SCHED_FIFO priority 1-99 and locked memory when the system permits (0: normal scheduling)")
+      ->capture_default_str()->check(CLI::Range(0, 99));
   if (int rc = Parse(app, args); rc >= 0) return rc;
+  if (rt_priority > 0 && !realtime) throw InputError("--rt-priority applies to a paced run: add --realtime");
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
   if (!urdf.empty()) o.plant.urdf_path = urdf;
@@ -118,7 +124,9 @@ int WalkScenario(const std::vector<std::string>& args) {
     return 0;
   }
   PrepareOutputFolder(out);
-  WalkResult r = RunWalk(o);
+  RealtimeOptions ro;
+  ro.rt_priority = rt_priority;
+  WalkResult r = RunWalk(o, FallLimits{}, realtime ? &ro : nullptr);
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
   std::ofstream(out + "/summary.json") << SummaryJson(o, r);
@@ -126,6 +134,15 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "")
             << (r.summary.diverged ? " (the simulation diverged: " + r.summary.reason + ")" : "") << "\n";
+  if (r.summary.realtime) {
+    const RealtimeStats& rt = *r.summary.realtime;
+    std::printf("real-time: %ld samples of %.1f ms, %ld deadline misses; latency median %.1f us, p99 %.1f us, p99.9 %.1f us, "
+                "max %.1f us; compute p99 %.1f us (%s%s)\n",
+                rt.samples, rt.period_s * 1e3, rt.misses, rt.latency_us.median, rt.latency_us.p99, rt.latency_us.p999,
+                rt.latency_us.max, rt.compute_us.p99, rt.scheduler.c_str(), rt.memory_locked ? ", memory locked" : "");
+    if (!rt.setup.empty()) std::printf("real-time: %s\n", rt.setup.c_str());
+    std::fflush(stdout);
+  }
   if (plot) {
     WritePlots(log, out);
     std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";

@@ -53,15 +53,26 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
   return summary;
 }
 
-WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
+WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits, const RealtimeOptions* realtime) {
   WalkResult r;
   r.loop = BuildWalkLoop(o);
   r.sim = std::make_unique<Simulator>(*r.loop.diagram);
   AddFallDetector(*r.sim, *r.loop.plant, limits);
   const auto start = std::chrono::steady_clock::now();
-  const SimResult res = r.sim->AdvanceTo(o.duration_s);
+  SimResult res;
+  if (realtime) {
+    RealtimeOptions ro = *realtime;
+    ro.period_s = o.controller.period_s;
+    RealtimePacer pacer(*r.sim, ro, o.duration_s);
+    res = pacer.AdvanceTo(o.duration_s);
+    r.summary.realtime = pacer.stats();
+  } else {
+    res = r.sim->AdvanceTo(o.duration_s);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::optional<RealtimeStats> paced = r.summary.realtime;
   r.summary = SummarizeWalkRun(r.loop, *r.sim, res, o.speed, wall);
+  r.summary.realtime = paced;
   return r;
 }
 

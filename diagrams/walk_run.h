@@ -2,12 +2,14 @@
 // RunWalk: builds the walking loop, runs it with the divergence detector (the plant's
 // Divergence(): a non-finite input or state, a failed integrator step; summary.diverged) and the
 // fall detector (torso origin below min_height or |roll|, |pitch| above max_tilt; summary.fell),
-// and summarizes it. Used by the apps and the
-// closed-loop tests.
+// and summarizes it. Used by the apps and the closed-loop tests. With `realtime`, the 500 Hz
+// samples are paced against the wall clock (RealtimePacer; summary.realtime holds latency,
+// jitter and misses).
 #include <string>
 
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_summary.h"
+#include "systems/framework/realtime_pacer.h"
 #include "systems/framework/simulator.h"
 
 namespace braver {
@@ -24,7 +26,7 @@ struct WalkResult {
   const Context& log_context() const { return sim->context().Of(*loop.log); }
 };
 
-WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {});
+WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {}, const RealtimeOptions* realtime = nullptr);
 
 // The pieces of RunWalk, for callers that step the loop themselves (the Python module):
 // the divergence and fall detectors as stop conditions "diverged" and "fell" (checked every 4

@@ -40,9 +40,14 @@ static std::string Num(double v) {
   return o.str();
 }
 
+static std::string Escape(const std::string& text) {
+  std::string e;
+  for (char c : text) e += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return e;
+}
+
 std::string ToJson(const WalkSummary& s) {
-  std::string reason;
-  for (char c : s.reason) reason += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  const std::string reason = Escape(s.reason);
   std::ostringstream o;
   o << "{\n"
     << "  \"fell\": " << (s.fell ? "true" : "false") << ",\n"
@@ -61,8 +66,26 @@ std::string ToJson(const WalkSummary& s) {
     << "  \"height_initial\": " << Num(s.height_initial) << ",\n"
     << "  \"qp_failures\": " << s.qp_failures << ",\n"
     << "  \"wall_time_s\": " << Num(s.wall_time_s) << ",\n"
-    << "  \"realtime_factor\": " << Num(s.realtime_factor) << "\n"
-    << "}\n";
+    << "  \"realtime_factor\": " << Num(s.realtime_factor) << (s.realtime ? ",\n" : "\n");
+  if (s.realtime) {
+    const RealtimeStats& r = *s.realtime;
+    const auto pct = [](const Percentiles& p) {
+      return "{\"median\": " + Num(p.median) + ", \"p99\": " + Num(p.p99) + ", \"p99_9\": " + Num(p.p999) + ", \"max\": " + Num(p.max) + "}";
+    };
+    o << "  \"realtime\": {\n"
+      << "    \"period_s\": " << Num(r.period_s) << ",\n"
+      << "    \"samples\": " << r.samples << ",\n"
+      << "    \"deadline_misses\": " << r.misses << ",\n"
+      << "    \"latency_us\": " << pct(r.latency_us) << ",\n"
+      << "    \"jitter_us\": " << pct(r.jitter_us) << ",\n"
+      << "    \"compute_us\": " << pct(r.compute_us) << ",\n"
+      << "    \"wall_time_s\": " << Num(r.wall_time_s) << ",\n"
+      << "    \"scheduler\": \"" << r.scheduler << "\",\n"
+      << "    \"memory_locked\": " << (r.memory_locked ? "true" : "false") << ",\n"
+      << "    \"setup\": \"" << Escape(r.setup) << "\"\n"
+      << "  }\n";
+  }
+  o << "}\n";
   return o.str();
 }
 

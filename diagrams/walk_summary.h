@@ -1,10 +1,12 @@
 #pragma once
 // WalkSummary: the figures of a walking run, computed from its log (columns of walk_loop.h),
 // and its JSON form (DIR/summary.json). Figures after `settle_s` ignore the start-up transient.
+#include <optional>
 #include <string>
 
 #include "systems/framework/context.h"
 #include "systems/framework/log_sink.h"
+#include "systems/framework/realtime_pacer.h"
 
 namespace braver {
 
@@ -26,6 +28,7 @@ struct WalkSummary {
   int qp_failures = 0;
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;  // simulated s per wall s
+  std::optional<RealtimeStats> realtime;  // run walk --realtime: the pacing figures
 };
 
 WalkSummary SummarizeWalk(const LogSink& log, const Context& ctx, double commanded_speed, double settle_s = 1.0);
