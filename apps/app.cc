@@ -30,7 +30,7 @@ int BlocksCommand(const std::vector<std::string>&) {
 }
 
 int ScriptOnly(const std::vector<std::string>&) {
-  std::cerr << "braver: 'test' and 'bench' are run by the ./braver script at the repository root\n";
+  std::cerr << "braver: 'test', 'bench' and 'fuzz' are run by the ./braver script at the repository root\n";
   return 2;
 }
 
@@ -45,8 +45,9 @@ const std::vector<Command>& Commands() {
       {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"reproduce", "the paper reproduced: every experiment, then DIR/report.html and report.md (braver reproduce --help)", ReproduceCommand},
       {"reproduce-part", "one part of reproduce (run by its pool)", ReproducePartCommand},
-      {"test", "build and run the whole test suite (ctest)", ScriptOnly},
+      {"test", "build and run the whole test suite (ctest); --sanitize: under ASan and UBSan", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
+      {"fuzz", "fuzz the parsers with libFuzzer: braver fuzz [TARGET...] [--seconds N]", ScriptOnly},
   };
   return c;
 }

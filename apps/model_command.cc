@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -72,12 +73,13 @@ Eigen::VectorXd ReadVector(const YAML::Node& root, const std::string& key, int s
   return v;
 }
 
-void ReadState(const RobotModel& model, const std::string& file, Eigen::VectorXd* q, Eigen::VectorXd* v) {
+}  // namespace
+
+void ReadModelState(const RobotModel& model, const std::string& text, const std::string& file, Eigen::VectorXd* q,
+                    Eigen::VectorXd* v) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError("cannot read the state file '" + file + "' (missing or unreadable); give a JSON file {\"q\": [...], \"v\": [...]}");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError("state file '" + file + "' is not valid JSON: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
@@ -94,6 +96,27 @@ void ReadState(const RobotModel& model, const std::string& file, Eigen::VectorXd
     std::snprintf(buf, sizeof buf, "%.17g", norm);
     throw InputError("state file '" + file + "': the quaternion q[3:7] (w x y z) must have unit norm (within 1e-9), its norm is " + buf);
   }
+}
+
+void CheckModelFinite(const RobotModel& m, const std::string& file) {
+  const bool finite = m.mass_matrix().allFinite() && m.bias_forces().allFinite() && m.com_position().allFinite() &&
+                      m.com_jacobian().allFinite();
+  bool feet = true;
+  for (int i = 0; i < m.num_feet(); ++i) feet = feet && m.foot_jacobian(i).allFinite() && m.foot_jacobian_dot_v(i).allFinite();
+  if (!finite || !feet) {
+    throw InputError("state file '" + file + "': the model is not finite at this state (an entry of q or v too large; "
+                     "positions of metres and velocities of a few m/s or rad/s are what it is for)");
+  }
+}
+
+namespace {
+
+void ReadState(const RobotModel& model, const std::string& file, Eigen::VectorXd* q, Eigen::VectorXd* v) {
+  std::ifstream f(file);
+  if (!f) throw InputError("cannot read the state file '" + file + "' (missing or unreadable); give a JSON file {\"q\": [...], \"v\": [...]}");
+  std::stringstream s;
+  s << f.rdbuf();
+  ReadModelState(model, s.str(), file, q, v);
 }
 
 std::string Num(double x) {
@@ -200,6 +223,7 @@ int ModelCommand(const std::vector<std::string>& args) {
     ReadState(model, state_file, &q, &v);
   }
   model.Update(q, v);
+  CheckModelFinite(model, random->count() > 0 ? "--random" : state_file);
   std::cout << ModelJson(model, urdf);
   return 0;
 }

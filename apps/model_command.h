@@ -30,6 +30,19 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 namespace braver {
+
+class RobotModel;
+
 int ModelCommand(const std::vector<std::string>& args);
-}
+// The state in `text` (the contents of `file`, named in errors) for `model`. Throws InputError.
+void ReadModelState(const RobotModel& model, const std::string& text, const std::string& file, Eigen::VectorXd* q,
+                    Eigen::VectorXd* v);
+// Throws InputError (naming `file`) when M, h, the CoM or a foot's Jacobian or J_dot v evaluated
+// at the model's current state has a non-finite entry (a finite state whose entries are too
+// large), so that braver model never prints nan or inf.
+void CheckModelFinite(const RobotModel& model, const std::string& file);
+
+}  // namespace braver

@@ -72,3 +72,6 @@ set_tests_properties(install_external_project PROPERTIES TIMEOUT 600)
 # Folders are layers: no include from a folder into one above it (scripts/check-layers).
 add_test(NAME layers_check COMMAND ${CMAKE_SOURCE_DIR}/scripts/check-layers ${CMAKE_SOURCE_DIR})
 braver_add_tests(reports braver_reports GTest::gmock)
+
+# libFuzzer harnesses (BRAVER_FUZZ=ON) or, in every other build, their corpus replayed as tests.
+add_subdirectory(fuzz)

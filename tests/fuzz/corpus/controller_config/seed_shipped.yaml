@@ -1,0 +1,65 @@
+# The walking controller's shipped configuration: the same values as the C++ defaults in
+# systems/controllers/*.h (tests/diagrams/controller_config_file_test.cc checks that they agree).
+# Override any subset with `./braver run walk --config FILE`. Units: SI; gains per axis x y z
+# (world) or roll pitch yaw; joint gains per leg joint (abad, hip, knee).
+period_s: 0.002            # s, control rate 500 Hz (paper Sec. IV)
+swing_height: 0.05         # m, lift height of the swing foot
+kinwbc_max_step: 0.3       # rad, clamp of KinWBC's joint-position correction
+
+gait:                      # paper: stepping frequency 2.5 Hz, duty 0.55
+  cycle_s: 0.4             # s, gait cycle T per leg
+  duty: 0.55               # stance fraction: stance 0.22 s, swing 0.18 s
+  start_s: 0.3             # s of standing before the first step
+
+foot_placement:            # Raibert + capture point + integral (systems/controllers/foot_placement.h)
+  k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)
+  k_i: 0.15                # (-), gain on the integrated velocity error (m)
+  max_integral: 0.4        # m
+  integral_band: 0.05      # m/s, the integrand (error low-passed over T/2) saturates at +-this
+  lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
+  min_width: 0.05          # m, feet never closer than this to the CoM laterally
+  max_width: 0.30          # m
+  max_step: 0.20           # m, forward/backward from the predicted CoM (leg reach)
+  freeze_after: 0.85       # fraction of the swing after which the target is held
+  foot_radius: 0.022       # m
+  touchdown_z: -0.002      # m, target height of the sphere bottom
+  lip_prediction: true     # lateral: LIP prediction of the touch-down state and H-LIP orbit feedback
+  k_ext: 1.0               # (-), targets shifted by k_ext f_ext z0 / (m g) (the estimated W_ext)
+  k_y: 0.30                # s, lateral gain on the predicted velocity error (deadbeat ~ coth(w T_sw)/w)
+
+trunk:                     # eqs. 19-23 (systems/controllers/trunk_planner.h)
+  com_height: -1           # m; <= 0: the CoM height of the initial stance
+  kp_com: [0, 0, 300]      # 1/s^2 (horizontal CoM is steered by foot placement)
+  kd_com: [4, 4, 30]       # 1/s
+  kp_rot: [250, 250, 60]   # 1/s^2
+  kd_rot: [25, 25, 12]     # 1/s
+  q1: [5, 5, 50, 0.5, 0.5, 0.1]   # wrench weights [fx fy fz tx ty tz]
+  q2: 0.0001               # force regularization
+  mu: 0.6                  # friction used by the plan (ground: 0.8)
+  fz_min: 2                # N
+  fz_max: 250              # N
+  ramp: 0.1                # fraction of stance for the Fz_max ramps
+
+tasks:                     # eqs. 24-28 and KinWBC (systems/controllers/whole_body_planner.h)
+  kp_rot: [250, 250, 60]
+  kd_rot: [25, 25, 12]
+  kp_com: [0, 0, 300]
+  kd_com: [4, 4, 30]
+  kp_swing: [900, 900, 900]
+  kd_swing: [60, 60, 60]
+  damping: 0.001           # lambda of the damped inverses
+
+torque_qp:                 # eq. 29 (systems/controllers/torque_qp.h)
+  w1: [1, 1, 1, 1, 1, 1]   # floating-base wrench deviation
+  w_force: 0.001           # dF regularization
+  w2: [10, 10, 10, 10, 10, 10, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1]   # dq_ddot (base, joints)
+  w_eps: 1000              # stance-foot acceleration slack
+  w_eta: 10                # swing-foot slack
+  mu: 0.6
+  fz_max: 300              # N
+
+joint_feedback:            # eqs. 30-31 (systems/controllers/joint_feedback.h)
+  kp_stance: [20, 20, 20]  # N m/rad
+  kd_stance: [0.8, 0.8, 0.8]   # N m s/rad
+  kp_swing: [60, 60, 60]
+  kd_swing: [0.5, 0.5, 0.5]   # low: a foot pinned by an early touch-down made 1.5 chatter
