@@ -160,6 +160,44 @@ TEST(App, ADivergingRunExitsWith5AndSaysWhy) {
   EXPECT_THAT(text, testing::HasSubstr("external force |f| = 1e+12 N"));
 }
 
+std::string Slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  EXPECT_TRUE(f.good()) << path;
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+// The same command twice writes byte-identical tables and logs: the load experiments (three
+// walks each) and the observer comparison (seeded gyro noise per run).
+TEST(App, TheSameCommandTwiceWritesIdenticalFiles) {
+  struct Case {
+    std::vector<std::string> args;
+    std::vector<std::string> files;
+  };
+  const std::vector<Case> cases = {
+      {{"run", "drag", "--duration", "1.5", "--from", "0.5"}, {"table.md", "off/log.csv", "gm10/log.csv", "proposed/log.csv"}},
+      {{"run", "box", "--duration", "1.5", "--from", "0.5", "--load", "box:mass=2:start=0.5:duration=0.5"},
+       {"table.md", "off/log.csv", "proposed/log.csv"}},
+      {{"run", "observers", "--runs", "2", "--duration", "1.5", "--from", "0.5", "--gyro-noise", "0.5", "--observers", "proposed,gm:10"},
+       {"table.csv", "table.md"}},
+  };
+  for (const Case& c : cases) {
+    std::string out[2];
+    for (int i = 0; i < 2; ++i) {
+      out[i] = testing::TempDir() + "/app_same_" + c.args[1] + "_" + std::to_string(i);
+      std::vector<std::string> args = c.args;
+      args.insert(args.end(), {"--out", out[i]});
+      testing::internal::CaptureStdout();
+      EXPECT_EQ(RunBraver(args), 0) << c.args[1];
+      testing::internal::GetCapturedStdout();
+    }
+    for (const auto& f : c.files) {
+      const std::string a = Slurp(out[0] + "/" + f), b = Slurp(out[1] + "/" + f);
+      EXPECT_GT(a.size(), 50u) << c.args[1] << " " << f;
+      EXPECT_TRUE(a == b) << c.args[1] << ": " << f << " differs between two identical runs";
+    }
+  }
+}
+
 TEST(App, FilterDemoWritesItsLog) {
   const std::string dir = testing::TempDir() + "/app_filter_demo";
   testing::internal::CaptureStdout();
