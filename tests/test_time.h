@@ -1,6 +1,6 @@
 #pragma once
-// Simulated durations of the closed-loop tests under BRAVER_TEST_TIME_SCALE (0 < s <= 1,
-// default 1). The sanitizer pass (scripts/test-sanitize) sets 0.5: every test still runs, the
+// Simulated durations of the closed-loop tests, and counts of the long randomized ones, under
+// BRAVER_TEST_TIME_SCALE (0 < s <= 1, default 1). The sanitizer pass (scripts/test-sanitize) sets 0.5: every test still runs, the
 // long walks run for the scaled time, and never for less than what their claim needs
 // (`min_s`: e.g. a push test's settle time, push and recovery window). A malformed value aborts
 // the test binary with a message naming the variable.
@@ -29,6 +29,12 @@ inline double TestTimeScale() {
 inline double TestDuration(double full_s, double min_s) {
   const double t = full_s * TestTimeScale();
   return t < min_s ? min_s : t;
+}
+
+// A number of repetitions (random problems, seeds) scaled the same way, at least min_count.
+inline int TestCount(int full_count, int min_count) {
+  const int n = static_cast<int>(full_count * TestTimeScale());
+  return n < min_count ? min_count : n;
 }
 
 }  // namespace braver::test

@@ -14,6 +14,7 @@
 #include "solvers/dense_qp_solver.h"
 #include "solvers/ipopt_qp_solver.h"
 #include "tests/solvers/random_qp.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -65,9 +66,10 @@ void Report(const char* what, const Agreement& a) {
 }
 
 TEST(DenseVsIpoptTest, AgreeOnRandomControllerSizedProblems) {
-  const Agreement a = CompareOn(1000, 2024, testing::RandomControllerSizedQp);
+  const int count = test::TestCount(1000, 250);  // 1000 (sanitizers: fewer)
+  const Agreement a = CompareOn(count, 2024, testing::RandomControllerSizedQp);
   Report("random 6-40 variables", a);
-  EXPECT_EQ(a.problems, 1000);
+  EXPECT_EQ(a.problems, count);
   EXPECT_LE(a.max_x_difference, 1e-6);
 }
 
