@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "systems/framework/input_error.h"
@@ -132,25 +133,35 @@ DotStats ParseDot(const std::string& dot) {
 }
 
 namespace {
+// One Graphviz context for the process, never freed: Graphviz 2.42's pango text-layout plugin
+// keeps a pointer to the last font name it measured, and that name lives in the context's font
+// dictionary; rendering in a new context after freeing the previous one read freed memory
+// (AddressSanitizer: heap-use-after-free in textspan_size, tests/framework/graphviz_test.cc).
+// Renders take turns on it.
+GVC_t* SharedContext() {
+  static GVC_t* const gvc = gvContext();
+  return gvc;
+}
+std::mutex& ContextMutex() {
+  static std::mutex m;
+  return m;
+}
+
 struct GvcRun {
-  GVC_t* gvc = gvContext();
+  std::lock_guard<std::mutex> lock{ContextMutex()};
+  GVC_t* gvc = SharedContext();
   Agraph_t* g = nullptr;
   explicit GvcRun(const std::string& dot) {
     g = agmemread(dot.c_str());
-    if (!g) {
-      gvFreeContext(gvc);
-      throw InputError("the DOT text does not parse (libcgraph rejected it)");
-    }
+    if (!g) throw InputError("the DOT text does not parse (libcgraph rejected it)");
     if (gvLayout(gvc, g, "dot") != 0) {
       agclose(g);
-      gvFreeContext(gvc);
       throw InputError("Graphviz could not lay out the graph");
     }
   }
   ~GvcRun() {
     gvFreeLayout(gvc, g);
     agclose(g);
-    gvFreeContext(gvc);
   }
 };
 }  // namespace
