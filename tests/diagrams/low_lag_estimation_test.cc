@@ -122,8 +122,11 @@ TEST_P(NoiseFloor, IsWithinTheBound) {
     std::printf(" %s RMS %.3f (about its mean %.3f)", c.c_str(), rms, spread);
     const double bound = a < 3 ? 0.3 : 0.15;
     EXPECT_LE(spread, bound) << c;
-    if (a != 2) EXPECT_LE(rms, bound) << c;
-    if (a == 2) EXPECT_NEAR(mean, LogMean(log, ctx, ObserverColumn(cols[a], "proposed"), 2.0), 0.05);
+    if (a != 2) {
+      EXPECT_LE(rms, bound) << c;
+    } else {
+      EXPECT_NEAR(mean, LogMean(log, ctx, ObserverColumn(cols[a], "proposed"), 2.0), 0.05);
+    }
   }
   std::printf("\n");
 }
