@@ -9,6 +9,15 @@
 namespace braver {
 
 void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits) {
+  // Checked before the fall: a diverged plant's state may be anything.
+  sim.AddStopCondition(
+      "diverged",
+      [&plant](const DiagramContext& c) -> std::optional<std::string> {
+        const std::string& why = plant.Divergence(c.Of(plant));
+        if (why.empty()) return std::nullopt;
+        return why;
+      },
+      4);
   sim.AddStopCondition(
       "fell",
       [&plant, limits](const DiagramContext& c) -> std::optional<std::string> {
@@ -32,7 +41,8 @@ void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits&
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& res,
                              double commanded_speed, double wall) {
   WalkSummary summary = SummarizeWalk(*loop.log, sim.context().Of(*loop.log), commanded_speed);
-  summary.fell = res.stopped;
+  summary.diverged = res.stopped && res.reason.rfind("diverged", 0) == 0;
+  summary.fell = res.stopped && !summary.diverged;
   summary.fall_time_s = res.stopped ? res.time : -1.0;
   summary.reason = res.reason;
   summary.duration_s = res.time;
@@ -43,16 +53,27 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
   return summary;
 }
 
-WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits) {
+WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits, const RealtimeOptions* realtime) {
   WalkResult r;
   r.loop = BuildWalkLoop(o);
   r.sim = std::make_unique<Simulator>(*r.loop.diagram);
   AddFallDetector(*r.sim, *r.loop.plant, limits);
   const auto start = std::chrono::steady_clock::now();
-  const SimResult res = r.sim->AdvanceTo(o.duration_s);
+  SimResult res;
+  if (realtime) {
+    RealtimeOptions ro = *realtime;
+    ro.period_s = o.controller.period_s;
+    RealtimePacer pacer(*r.sim, ro, o.duration_s);
+    res = pacer.AdvanceTo(o.duration_s);
+    r.summary.realtime = pacer.stats();
+  } else {
+    res = r.sim->AdvanceTo(o.duration_s);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::optional<RealtimeStats> paced = r.summary.realtime;
   r.summary = SummarizeWalkRun(r.loop, *r.sim, res, o.speed, wall);
   r.summary.engine = PlantEngineName(o.plant.engine);
+  r.summary.realtime = paced;
   return r;
 }
 

@@ -1,11 +1,15 @@
 #pragma once
-// RunWalk: builds the walking loop, runs it with the fall detector (torso origin below
-// min_height or |roll|, |pitch| above max_tilt), and summarizes it. Used by the apps and the
-// closed-loop tests.
+// RunWalk: builds the walking loop, runs it with the divergence detector (the plant's
+// Divergence(): a non-finite input or state, a failed integrator step; summary.diverged) and the
+// fall detector (torso origin below min_height or |roll|, |pitch| above max_tilt; summary.fell),
+// and summarizes it. Used by the apps and the closed-loop tests. With `realtime`, the 500 Hz
+// samples are paced against the wall clock (RealtimePacer; summary.realtime holds latency,
+// jitter and misses).
 #include <string>
 
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_summary.h"
+#include "systems/framework/realtime_pacer.h"
 #include "systems/framework/simulator.h"
 
 namespace braver {
@@ -22,10 +26,11 @@ struct WalkResult {
   const Context& log_context() const { return sim->context().Of(*loop.log); }
 };
 
-WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {});
+WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {}, const RealtimeOptions* realtime = nullptr);
 
 // The pieces of RunWalk, for callers that step the loop themselves (the Python module):
-// the fall detector as a stop condition "fell" (checked every 4 base steps), and the summary of
+// the divergence and fall detectors as stop conditions "diverged" and "fell" (checked every 4
+// base steps), and the summary of
 // a run that ended with `result` after `wall_s` seconds of wall time.
 void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits = {});
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& result,
