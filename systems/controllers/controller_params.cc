@@ -15,6 +15,7 @@ void ReadParams(const Params& p, GaitConfig* c) {
   Num(p, "cycle_s", &c->cycle_s);
   Num(p, "duty", &c->duty);
   Num(p, "start_s", &c->start_s);
+  c->first_leg = p.GetInt("first_leg", c->first_leg);
 }
 
 void ReadParams(const Params& p, FootPlacementConfig* c) {

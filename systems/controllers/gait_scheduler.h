@@ -1,16 +1,22 @@
 #pragma once
 // GaitScheduler: the periodic walking gait of the paper (Sec. IV: stepping frequency 2.5 Hz,
 // duty cycle 0.55). Each leg runs the gait cycle T (0.4 s); leg i's phase is
-//   phi_i(t) = frac((t - t_start) / T + offset_i),   offsets duty - 0.5 (left) and duty (right),
-// stance while phi_i < duty, swing after. Stance lasts duty T = 0.22 s, swing (1 - duty) T =
-// 0.18 s; with the legs half a cycle apart there are two double-support phases of
-// (duty - 0.5) T = 0.02 s per cycle. The offsets make the right leg lift off exactly at t_start
-// (the left one half a cycle later). Before t_start both legs stand (walking = false); the right
-// leg's stance_progress then ramps from 0.5 to 1 over the last duty T so that its planned force
-// ramps down before the first lift-off.
+//   phi_i(t) = frac((t - t_start) / T + offset_i),   offset duty (the first leg), duty - 0.5
+// (the other), stance while phi_i < duty, swing after. Stance lasts duty T = 0.22 s, swing
+// (1 - duty) T = 0.18 s; with the legs half a cycle apart there are two double-support phases
+// of (duty - 0.5) T = 0.02 s per cycle. The offsets make the first leg lift off exactly at
+// t_start (the other one half a cycle later). Before t_start both legs stand (walking = false);
+// the first leg's stance_progress then ramps from 0.5 to 1 over the last duty T so that its
+// planned force ramps down before the first lift-off.
+// Why the standing phase is short (0.1 s, left leg first): standing on two point feet side by
+// side gives no sagittal support; the CoM, 1.7 cm ahead of the feet in the nominal stance,
+// diverges as an inverted pendulum (omega0 = sqrt(g / z0) ~ 5 1/s), faster under a force
+// present from t = 0 (3 N forward: 0.35 m/s at 0.3 s, a fall at the first steps). Stepping
+// after 0.1 s catches it. Left first at 0.1 s puts the right leg's first lift-off at 0.3 s,
+// so the gait's phase from then on is that of the former default (right first at 0.3 s).
 //
 // Ports: output gait GaitState (reads only time).
-// Parameters: cycle_s T (s), duty (0.5, 1), start_s (s).
+// Parameters: cycle_s T (s), duty (0.5, 1), start_s (s), first_leg (0 left, 1 right).
 #include <string>
 
 #include "systems/controllers/controller_types.h"
@@ -22,7 +28,8 @@ namespace braver {
 struct GaitConfig {
   double cycle_s = 0.4;   // T, s
   double duty = 0.55;     // stance fraction of the cycle
-  double start_s = 0.3;   // s of standing on both feet before the first step
+  double start_s = 0.1;   // s of standing on both feet before the first step
+  int first_leg = 0;      // the leg that lifts off at start_s: 0 left, 1 right
 };
 
 class GaitScheduler final : public System {

@@ -14,7 +14,42 @@ namespace {
 constexpr int kLeft = 0, kRight = 1;
 constexpr double kT = 0.4, kStance = 0.22, kSwing = 0.18, kDouble = 0.02, kStart = 0.3;
 
-GaitScheduler Default() { return GaitScheduler("gait", GaitConfig{}, 2e-3); }
+// The right-first gait from 0.3 s (the former default): most tests below are written for it.
+GaitConfig RightFirst() {
+  GaitConfig c;
+  c.start_s = kStart;
+  c.first_leg = kRight;
+  return c;
+}
+GaitScheduler Default() { return GaitScheduler("gait", RightFirst(), 2e-3); }
+
+// The default: the left leg lifts off at 0.1 s, the right one at 0.3 s, and from then on every
+// leg's phase is that of the right-first gait from 0.3 s (timed pushes hit the same phase).
+TEST(GaitScheduler, DefaultStartsLeftAtATenthOfASecondInTheRightFirstPhase) {
+  const GaitScheduler gait("gait", GaitConfig{}, 2e-3), right_first = Default();
+  for (double t = 0.0; t < 0.1 - 1e-9; t += 0.001) {
+    EXPECT_FALSE(gait.At(t).walking) << t;
+    EXPECT_TRUE(gait.At(t).stance[kLeft] && gait.At(t).stance[kRight]) << t;
+  }
+  // Left swings in [0.1, 0.28), right first in [0.3, 0.48).
+  for (double t = 0.10025; t < 0.3; t += 0.0005) {
+    const GaitState g = gait.At(t);
+    EXPECT_TRUE(g.walking) << t;
+    EXPECT_EQ(!g.stance[kLeft], t < 0.1 + kSwing) << t;
+    EXPECT_TRUE(g.stance[kRight]) << t;
+  }
+  EXPECT_FALSE(gait.At(0.30025).stance[kRight]);
+  for (double t = kStart; t < kStart + 3 * kT; t += 0.0013) {
+    const GaitState a = gait.At(t), b = right_first.At(t);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(a.phase[i] - std::round(a.phase[i] - b.phase[i]), b.phase[i], 1e-9) << t;
+      EXPECT_EQ(a.stance[i], b.stance[i]) << t;
+    }
+  }
+  // Before the start, the first leg's (left) planned force ramps down: progress 0.5 -> 1.
+  EXPECT_NEAR(gait.At(0.0).stance_progress[kLeft], 1.0 - 0.1 / kStance, 1e-12);
+  EXPECT_NEAR(gait.At(0.0).stance_progress[kRight], 0.5, 1e-12);
+}
 
 TEST(GaitScheduler, DefaultsAreThePapersGait) {
   const GaitState g = Default().At(1.0);
@@ -159,7 +194,7 @@ TEST(GaitScheduler, OtherParameters) {
 
 TEST(GaitScheduler, OutputPortGivesTheGaitAtTheSampleTime) {
   DiagramBuilder b("d");
-  auto& gait = b.Add<GaitScheduler>("gait", GaitConfig{}, 2e-3);
+  auto& gait = b.Add<GaitScheduler>("gait", RightFirst(), 2e-3);
   auto diagram = b.Build();
   Simulator sim(*diagram);
   for (double t : {0.0, 0.1, 0.3, 0.31, 0.5, 0.75}) {
@@ -192,6 +227,11 @@ TEST(GaitScheduler, BadParametersThrowInputError) {
     GaitConfig c;
     c.start_s = start;
     EXPECT_THROW(make(c), InputError) << start;
+  }
+  for (int leg : {-1, 2}) {
+    GaitConfig c;
+    c.first_leg = leg;
+    EXPECT_THROW(make(c), InputError) << leg;
   }
   try {
     GaitConfig c;

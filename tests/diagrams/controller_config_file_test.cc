@@ -31,6 +31,7 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   EXPECT_EQ(loaded.gait.cycle_s, defaults.gait.cycle_s);
   EXPECT_EQ(loaded.gait.duty, defaults.gait.duty);
   EXPECT_EQ(loaded.gait.start_s, defaults.gait.start_s);
+  EXPECT_EQ(loaded.gait.first_leg, defaults.gait.first_leg);
   const auto& a = loaded.foot_placement;
   const auto& b = defaults.foot_placement;
   EXPECT_EQ(a.k_v, b.k_v);
