@@ -9,6 +9,7 @@
 #include "apps/output_folder.h"
 #include "apps/replay_page.h"
 #include "diagrams/compensation_comparison.h"
+#include "diagrams/walk_run.h"
 #include "diagrams/walk_summary.h"
 #include "plants/disturbance_spec.h"
 #include "systems/framework/input_error.h"
@@ -26,7 +27,7 @@ int LoadExperiment(const std::vector<std::string>& args, const std::string& name
   std::vector<std::string> loads = {default_load};
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--load", loads, std::string("the load, repeatable: ") + LoadGrammar())->capture_default_str();
-  app.add_option("--speed", o.walk.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
+  app.add_option("--speed", o.walk.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(kMinWalkSpeed, kMaxWalkSpeed));
   app.add_option("--duration", o.walk.duration_s, "simulated time of each variant, s")->capture_default_str()->check(CLI::Range(1.0, 600.0));
   app.add_option("--gm-cutoff", o.gm_cutoff_hz, "cut-off of the GM observer, Hz")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--from", o.t0_s, "statistics after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);

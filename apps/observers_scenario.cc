@@ -16,6 +16,7 @@
 #include "sweeps/progress.h"
 #include "diagrams/observer_comparison.h"
 #include "diagrams/walk_loop.h"
+#include "diagrams/walk_run.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -99,7 +100,7 @@ int ObserversScenario(const std::vector<std::string>& args) {
   app.add_option("--gyro-noise", o.gyro_noise, "gyro noise standard deviation, rad/s (eq. 32: 1)")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--duration", o.duration_s, "simulated time of each run, s")->capture_default_str()->check(CLI::Range(0.5, 600.0));
   app.add_option("--from", o.t0_s, "the MSE is taken after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);
-  app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
+  app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(kMinWalkSpeed, kMaxWalkSpeed));
   app.add_option("--first-seed", o.first_seed, "seed of the first run")->capture_default_str();
   int jobs = 0;
   app.add_option("--jobs", jobs, "run the runs as processes, this many at once (0: one after the other in this process)")

@@ -70,7 +70,9 @@ int WalkScenario(const std::vector<std::string>& args) {
   unsigned long seed = 1;
   bool plot = false;
   std::string graph;
-  app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(-1.0, 1.5));
+  app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(kMinWalkSpeed, kMaxWalkSpeed));
+  std::string speed_profile;
+  app.add_option("--speed-profile", speed_profile, "commanded forward speed over time, t0:v0,t1:v1,... (s:m/s, linear between, held outside; replaces --speed)");
   app.add_option("--lateral-speed", o.lateral_speed, "commanded lateral speed, m/s")->capture_default_str()->check(CLI::Range(-0.5, 0.5));
   app.add_option("--duration", o.duration_s, "simulated time, s")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
   app.add_option("--out", out, "output folder")->capture_default_str();
@@ -104,6 +106,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   if (int rc = Parse(app, args); rc >= 0) return rc;
   if (rt_priority > 0 && !realtime) throw InputError("--rt-priority applies to a paced run: add --realtime");
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);
+  if (!speed_profile.empty()) o.speed_profile = ParseSpeedProfile(speed_profile, kMinWalkSpeed, kMaxWalkSpeed);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
   if (!urdf.empty()) o.plant.urdf_path = urdf;
   if (!config.empty()) LoadControllerConfig(config, &o.controller);

@@ -21,6 +21,7 @@
 #include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/primitives/constant.h"
+#include "systems/primitives/piecewise_linear_source.h"
 #include "systems/sensors/joint_encoders.h"
 
 namespace braver {
@@ -163,7 +164,19 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   auto& plant = b.Add<BraverPlant>("plant", pc, T);
   loop.model = std::make_unique<RobotModel>(plant.model());
   auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
-  auto& command = b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, 0.0), T);
+  System* command_block = nullptr;
+  if (o.speed_profile.empty()) {
+    command_block = &b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, 0.0), T);
+  } else {  // (t, v_x) knots, interpolated linearly; the lateral speed stays constant
+    std::vector<double> times;
+    std::vector<Eigen::Vector3d> values;
+    for (const Eigen::Vector2d& k : o.speed_profile) {
+      times.push_back(k.x());
+      values.emplace_back(k.y(), o.lateral_speed, 0.0);
+    }
+    command_block = &b.Add<PiecewiseLinearSource<3>>("velocity_command", times, values, T);
+  }
+  System& command = *command_block;
   auto& disturbance = b.Add<DisturbanceSource>("disturbance", o.disturbances, T);
   auto& telemetry = b.Add<WalkTelemetry>("telemetry", T);
   auto& log = b.Add<LogSink>("log", o.log_period_s, o.duration_s);

@@ -25,6 +25,10 @@ struct WalkOptions {
   ControllerConfig controller;
   std::vector<DisturbanceSpec> disturbances;
   double speed = 0.05;          // m/s, commanded forward speed (world x)
+  // Commanded forward speed as knots (t s, v_x m/s), linear between them and held outside
+  // (PiecewiseLinearSource); empty: the constant `speed`. RunWalk's summary then measures
+  // drift_x_m from the profile's path.
+  std::vector<Eigen::Vector2d> speed_profile;
   double lateral_speed = 0.0;   // m/s
   double duration_s = 30.0;     // the log holds this long a run
   std::string qp_solver = "dense";  // dense | ipopt

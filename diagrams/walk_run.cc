@@ -1,10 +1,14 @@
 #include "diagrams/walk_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "diagrams/walk_telemetry.h"
+#include "systems/framework/input_error.h"
 
 namespace braver {
 
@@ -71,10 +75,51 @@ WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits, const Realtim
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::optional<RealtimeStats> paced = r.summary.realtime;
-  r.summary = SummarizeWalkRun(r.loop, *r.sim, res, o.speed, wall);
+  r.summary = SummarizeWalkRun(r.loop, *r.sim, res, CommandedDistance(o, res.time) / std::max(res.time, 1e-9), wall);
   r.summary.engine = PlantEngineName(o.plant.engine);
   r.summary.realtime = paced;
   return r;
+}
+
+double CommandedDistance(const WalkOptions& o, double t_end) {
+  const auto& k = o.speed_profile;
+  if (k.empty()) return o.speed * t_end;
+  double d = k.front().y() * std::min(t_end, k.front().x());  // held before the first knot
+  for (std::size_t i = 1; i < k.size() && k[i - 1].x() < t_end; ++i) {
+    const double t1 = std::min(t_end, k[i].x()), dt = k[i].x() - k[i - 1].x();
+    const double v1 = k[i - 1].y() + (k[i].y() - k[i - 1].y()) * (t1 - k[i - 1].x()) / dt;
+    d += 0.5 * (k[i - 1].y() + v1) * (t1 - k[i - 1].x());  // trapezoid, exact for a linear piece
+  }
+  if (t_end > k.back().x()) d += k.back().y() * (t_end - std::max(k.back().x(), 0.0));
+  return d;
+}
+
+std::vector<Eigen::Vector2d> ParseSpeedProfile(const std::string& text, double v_min, double v_max) {
+  std::vector<Eigen::Vector2d> knots;
+  std::stringstream ss(text);
+  std::string item;
+  const std::string form = " (expected t0:v0,t1:v1,... in s and m/s, e.g. 0:0,2:0.5,10:0.5)";
+  while (std::getline(ss, item, ',')) {
+    const auto colon = item.find(':');
+    char* end_t = nullptr;
+    char* end_v = nullptr;
+    const double t = colon == std::string::npos ? NAN : std::strtod(item.c_str(), &end_t);
+    const double v = colon == std::string::npos ? NAN : std::strtod(item.c_str() + colon + 1, &end_v);
+    if (colon == std::string::npos || end_t != item.c_str() + colon || *end_v != '\0' || !std::isfinite(t) || !std::isfinite(v)) {
+      throw InputError("--speed-profile: bad entry '" + item + "'" + form);
+    }
+    if (t < 0.0 || (!knots.empty() && !(t > knots.back().x()))) {
+      throw InputError("--speed-profile: times must be >= 0 and increase strictly, got '" + item + "'" + form);
+    }
+    if (v < v_min || v > v_max) {
+      std::ostringstream m;
+      m << "--speed-profile: speed " << v << " m/s in '" << item << "' is outside the range that walks, [" << v_min << ", " << v_max << "] m/s";
+      throw InputError(m.str());
+    }
+    knots.emplace_back(t, v);
+  }
+  if (knots.empty()) throw InputError("--speed-profile: empty" + form);
+  return knots;
 }
 
 }  // namespace braver

@@ -6,6 +6,7 @@
 // samples are paced against the wall clock (RealtimePacer; summary.realtime holds latency,
 // jitter and misses).
 #include <string>
+#include <vector>
 
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_summary.h"
@@ -35,5 +36,19 @@ WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {}, co
 void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits& limits = {});
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& result,
                              double commanded_speed, double wall_s);
+
+// The forward speeds (m/s) that walk 20 s from a standing start under a step command (measured:
+// -0.7 and 0.7 walk, 0.8 falls at 2.1 s, -1.0 at 0.8 s: the first steps cannot catch the
+// acceleration); every command's --speed and --speed-profile accept this range only.
+constexpr double kMinWalkSpeed = -0.7, kMaxWalkSpeed = 0.7;
+
+// The commanded forward distance (m) over [0, t_end]: speed t_end, or the integral of the
+// piecewise-linear speed_profile (held before its first and after its last knot).
+double CommandedDistance(const WalkOptions& options, double t_end);
+
+// "t0:v0,t1:v1,..." (s, m/s; times strictly increasing, >= 0) -> knots for
+// WalkOptions::speed_profile; every speed must lie in [v_min, v_max]. InputError naming the
+// entry otherwise.
+std::vector<Eigen::Vector2d> ParseSpeedProfile(const std::string& text, double v_min, double v_max);
 
 }  // namespace braver

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "plants/disturbance_spec.h"
+#include "tests/block_test_util.h"
 
 namespace braver {
 namespace {
@@ -55,6 +56,42 @@ TEST(WalkRun, TheSameSeedGivesByteIdenticalLogsAndSummaries) {
   EXPECT_EQ(WithoutWallClock(a.summary), WithoutWallClock(b.summary));
   EXPECT_NE(a.csv, c.csv) << "the seed does not reach the noise";
   EXPECT_NE(a.summary.find("\"fell\": false"), std::string::npos) << a.summary;
+}
+
+// Speed profiles (issue 13): the commanded distance in closed form and the parser.
+TEST(CommandedDistance, ConstantSpeedIsSpeedTimesTime) {
+  WalkOptions o;
+  o.speed = 0.3;
+  EXPECT_NEAR(CommandedDistance(o, 20.0), 6.0, 1e-12);
+}
+
+// 0.2 m/s held until 1 s, ramp to 0.6 by 3 s, held: 0.2 + (0.2 + 0.6) / 2 * 2 + 0.6 (t - 3).
+TEST(CommandedDistance, ProfileIsTheAreaUnderThePiecewiseLinearSpeed) {
+  WalkOptions o;
+  o.speed = 5.0;  // ignored with a profile
+  o.speed_profile = {{1.0, 0.2}, {3.0, 0.6}};
+  EXPECT_NEAR(CommandedDistance(o, 0.5), 0.1, 1e-12);
+  EXPECT_NEAR(CommandedDistance(o, 2.0), 0.2 + 0.5 * (0.2 + 0.4) * 1.0, 1e-12);
+  EXPECT_NEAR(CommandedDistance(o, 3.0), 0.2 + 0.8, 1e-12);
+  EXPECT_NEAR(CommandedDistance(o, 10.0), 1.0 + 0.6 * 7.0, 1e-12);
+}
+
+TEST(ParseSpeedProfile, ReadsKnots) {
+  const auto k = ParseSpeedProfile("0:0,2.5:0.5,10:-0.25", -0.7, 0.7);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[1], Eigen::Vector2d(2.5, 0.5));
+  EXPECT_EQ(k[2], Eigen::Vector2d(10.0, -0.25));
+}
+
+TEST(ParseSpeedProfile, BadTextNamesTheEntry) {
+  test::ExpectInputError([] { ParseSpeedProfile("", -1, 1); }, {"--speed-profile", "empty"});
+  test::ExpectInputError([] { ParseSpeedProfile("0:0,1", -1, 1); }, {"--speed-profile", "'1'", "t0:v0"});
+  test::ExpectInputError([] { ParseSpeedProfile("0:0,1:x", -1, 1); }, {"'1:x'"});
+  test::ExpectInputError([] { ParseSpeedProfile("0:0,,1:0", -1, 1); }, {"bad entry ''"});
+  test::ExpectInputError([] { ParseSpeedProfile("0:0,1:nan", -1, 1); }, {"'1:nan'"});
+  test::ExpectInputError([] { ParseSpeedProfile("1:0,1:0.2", -1, 1); }, {"increase strictly", "'1:0.2'"});
+  test::ExpectInputError([] { ParseSpeedProfile("-1:0", -1, 1); }, {">= 0", "'-1:0'"});
+  test::ExpectInputError([] { ParseSpeedProfile("0:0,1:0.9", -0.7, 0.7); }, {"0.9 m/s", "'1:0.9'", "[-0.7, 0.7]"});
 }
 
 }  // namespace

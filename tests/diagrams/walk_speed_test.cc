@@ -1,0 +1,51 @@
+// Closed-loop speed range (issue 13): the ends of the range `--speed` accepts walk 20 s from a
+// standing start, and a speed profile with accelerations forward and backward is tracked.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "diagrams/walk_loop.h"
+#include "diagrams/walk_run.h"
+
+namespace braver {
+namespace {
+
+// Mean forward velocity over [t0, t1) from the logged torso position (m/s).
+double MeanVx(const WalkResult& r, double t0, double t1) {
+  const auto t = r.loop.log->Series(r.log_context(), "t"), x = r.loop.log->Series(r.log_context(), "base_x");
+  const auto i0 = std::lower_bound(t.begin(), t.end(), t0) - t.begin(), i1 = std::lower_bound(t.begin(), t.end(), t1) - t.begin();
+  return (x[i1] - x[i0]) / (t[i1] - t[i0]);
+}
+
+class RangeEnd : public ::testing::TestWithParam<double> {};
+
+TEST_P(RangeEnd, WalksTwentySecondsFromAStepCommand) {
+  WalkOptions o;
+  o.speed = GetParam();
+  o.duration_s = 20.0;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  EXPECT_NEAR(r.summary.mean_speed_x, o.speed, 0.06);
+  EXPECT_LE(r.summary.max_abs_pitch, 0.2);
+  EXPECT_EQ(r.summary.qp_failures, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Accepted, RangeEnd, ::testing::Values(kMinWalkSpeed, kMaxWalkSpeed));
+
+// 0 -> 0.7 m/s over 3 s, held, then down through 0 to -0.5 m/s over 4 s, held, back to 0.
+TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
+  WalkOptions o;
+  o.speed_profile = ParseSpeedProfile("0:0,3:0.7,8:0.7,12:-0.5,16:-0.5,18:0", kMinWalkSpeed, kMaxWalkSpeed);
+  o.duration_s = 20.0;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  EXPECT_NEAR(MeanVx(r, 5.0, 8.0), 0.7, 0.07);
+  EXPECT_NEAR(MeanVx(r, 13.5, 16.0), -0.5, 0.07);
+  EXPECT_NEAR(MeanVx(r, 19.0, 19.9), 0.0, 0.1);
+  // Distance along the profile: 1.05 + 3.5 + (0.7 - 0.5) / 2 * 4 - 2.0 - 0.5 = 2.45 m.
+  EXPECT_LE(r.summary.drift_x_m, 0.3);
+  EXPECT_EQ(r.summary.qp_failures, 0);
+}
+
+}  // namespace
+}  // namespace braver
