@@ -9,8 +9,8 @@ kinwbc_max_step: 0.3       # rad, clamp of KinWBC's joint-position correction
 gait:                      # paper: stepping frequency 2.5 Hz, duty 0.55
   cycle_s: 0.4             # s, gait cycle T per leg
   duty: 0.55               # stance fraction: stance 0.22 s, swing 0.18 s
-  start_s: 0.1             # s of standing before the first step (short: see gait_scheduler.h)
-  first_leg: 0             # the leg lifting off at start_s: 0 left, 1 right (then right at 0.3 s)
+  start_s: 0.3             # s of standing before the first step (0.1 with first_leg 0 starts under load: gait_scheduler.h)
+  first_leg: 1             # the leg lifting off at start_s: 0 left, 1 right
 
 foot_placement:            # Raibert + capture point + integral (systems/controllers/foot_placement.h)
   k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)

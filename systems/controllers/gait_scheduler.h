@@ -8,12 +8,14 @@
 // t_start (the other one half a cycle later). Before t_start both legs stand (walking = false);
 // the first leg's stance_progress then ramps from 0.5 to 1 over the last duty T so that its
 // planned force ramps down before the first lift-off.
-// Why the standing phase is short (0.1 s, left leg first): standing on two point feet side by
-// side gives no sagittal support; the CoM, 1.7 cm ahead of the feet in the nominal stance,
-// diverges as an inverted pendulum (omega0 = sqrt(g / z0) ~ 5 1/s), faster under a force
-// present from t = 0 (3 N forward: 0.35 m/s at 0.3 s, a fall at the first steps). Stepping
-// after 0.1 s catches it. Left first at 0.1 s puts the right leg's first lift-off at 0.3 s,
-// so the gait's phase from then on is that of the former default (right first at 0.3 s).
+// Start-up under load: standing on two point feet side by side gives no sagittal support;
+// the CoM, 1.7 cm ahead of the feet in the nominal stance, diverges as an inverted pendulum
+// (omega0 = sqrt(g / z0) ~ 5 1/s), faster under a force present from t = 0: with the default
+// 0.3 s stand, 3 N forward reaches 0.35 m/s at the first lift-off and falls at 0.9 s.
+// start_s = 0.1 with first_leg = 0 (left) catches it, and puts the right leg's first lift-off
+// at 0.3 s, so the gait's phase from then on is the default's. Not the default yet: with it
+// the drag experiment under the proposed estimator's compensation (the cart from t = 0)
+// settles into a slack-taut rope cycle (mean pull 4.2 N instead of 6.4 N).
 //
 // Ports: output gait GaitState (reads only time).
 // Parameters: cycle_s T (s), duty (0.5, 1), start_s (s), first_leg (0 left, 1 right).
@@ -28,8 +30,8 @@ namespace braver {
 struct GaitConfig {
   double cycle_s = 0.4;   // T, s
   double duty = 0.55;     // stance fraction of the cycle
-  double start_s = 0.1;   // s of standing on both feet before the first step
-  int first_leg = 0;      // the leg that lifts off at start_s: 0 left, 1 right
+  double start_s = 0.3;   // s of standing on both feet before the first step
+  int first_leg = 1;      // the leg that lifts off at start_s: 0 left, 1 right
 };
 
 class GaitScheduler final : public System {

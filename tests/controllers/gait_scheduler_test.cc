@@ -14,7 +14,7 @@ namespace {
 constexpr int kLeft = 0, kRight = 1;
 constexpr double kT = 0.4, kStance = 0.22, kSwing = 0.18, kDouble = 0.02, kStart = 0.3;
 
-// The right-first gait from 0.3 s (the former default): most tests below are written for it.
+// The right-first gait from 0.3 s (the default): most tests below are written for it.
 GaitConfig RightFirst() {
   GaitConfig c;
   c.start_s = kStart;
@@ -23,10 +23,13 @@ GaitConfig RightFirst() {
 }
 GaitScheduler Default() { return GaitScheduler("gait", RightFirst(), 2e-3); }
 
-// The default: the left leg lifts off at 0.1 s, the right one at 0.3 s, and from then on every
-// leg's phase is that of the right-first gait from 0.3 s (timed pushes hit the same phase).
-TEST(GaitScheduler, DefaultStartsLeftAtATenthOfASecondInTheRightFirstPhase) {
-  const GaitScheduler gait("gait", GaitConfig{}, 2e-3), right_first = Default();
+// The short stand (start_s 0.1, first_leg left): the left leg lifts off at 0.1 s, the right one
+// at 0.3 s, and from then on every leg's phase is that of the right-first gait from 0.3 s.
+TEST(GaitScheduler, ShortStandStartsLeftAtATenthOfASecondInTheRightFirstPhase) {
+  GaitConfig c;
+  c.start_s = 0.1;
+  c.first_leg = kLeft;
+  const GaitScheduler gait("gait", c, 2e-3), right_first = Default();
   for (double t = 0.0; t < 0.1 - 1e-9; t += 0.001) {
     EXPECT_FALSE(gait.At(t).walking) << t;
     EXPECT_TRUE(gait.At(t).stance[kLeft] && gait.At(t).stance[kRight]) << t;

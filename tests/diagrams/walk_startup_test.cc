@@ -1,9 +1,9 @@
 // Closed-loop start-up under load (issue 13): every acceptance disturbance of the walking tests
 // already present at t = 0 (forces, a roll torque, the cart, the box), and BRAVER starts and
-// walks, with compensation off and on. The former gait (3 N forward from t = 0, standing 0.3 s,
-// right leg first) fell at its first steps (0.9 s): standing on two point feet side by side the
-// CoM diverges as an inverted pendulum (gait_scheduler.h); the first of these cases keeps that
-// gait and checks it still falls, so the test sees the mechanism it guards against.
+// walks, with compensation off and on, on the short stand (gait start_s 0.1, left first). The
+// default gait (3 N forward from t = 0, standing 0.3 s, right leg first) falls at its first steps
+// (0.9 s): standing on two point feet side by side the CoM diverges as an inverted pendulum
+// (gait_scheduler.h); the last test checks that, so the test sees the mechanism it guards against.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -33,6 +33,8 @@ WalkOptions StartOptions(const StartCase& c, double duration) {
   o.speed = 0.05;
   o.duration_s = duration;
   o.compensation = c.compensation;
+  o.controller.gait.start_s = 0.1;
+  o.controller.gait.first_leg = 0;
   if (!c.disturbance.empty()) o.disturbances = DisturbanceSpec::ParseAll({c.disturbance});
   if (!c.load.empty()) ApplyLoadSpec(c.load, &o.plant);
   return o;
@@ -63,12 +65,11 @@ INSTANTIATE_TEST_SUITE_P(
                       StartCase{"", "cart", true}, StartCase{"", "box:start=0", false}, StartCase{"", "box:start=0", true}),
     [](const ::testing::TestParamInfo<StartCase>& info) { return Name(info.param); });
 
-// The mechanism: with the former start (standing 0.3 s, right leg first) the same 3 N forward
+// The mechanism: with the default start (standing 0.3 s, right leg first) the same 3 N forward
 // force from t = 0 topples the robot within its first steps.
-TEST(StartUnderLoad, FormerLongStandFallsUnderThreeNewtonsForward) {
+TEST(StartUnderLoad, DefaultLongStandFallsUnderThreeNewtonsForward) {
   WalkOptions o = StartOptions({"force:x:step:amp=3", "", false}, 3.0);
-  o.controller.gait.start_s = 0.3;
-  o.controller.gait.first_leg = 1;
+  o.controller.gait = GaitConfig{};
   const WalkResult r = RunWalk(o);
   EXPECT_TRUE(r.summary.fell);
   EXPECT_LT(r.summary.fall_time_s, 2.0);
