@@ -172,7 +172,9 @@ TEST(WalkLoopMujoco, DraggingTheCartPullsWithItsFriction) {
     std::printf("MuJoCo drag %s: pitch RMS %.3f deg, true f_x %.2f N, estimate RMSE f_x %.2f N\n", v.name.c_str(),
                 v.pitch_rms_deg, v.wrench_true_mean[0], v.estimate_rmse[0]);
     EXPECT_FALSE(v.fell) << v.name;
-    if (v.name != "off") EXPECT_NEAR(-v.wrench_true_mean[0], pull, 0.1 * pull) << v.name;
+    if (v.name != "off") {
+      EXPECT_NEAR(-v.wrench_true_mean[0], pull, 0.1 * pull) << v.name;
+    }
   }
   for (size_t i = 1; i < variants.size(); ++i) EXPECT_LT(variants[i].pitch_rms_deg, variants[0].pitch_rms_deg) << variants[i].name;
 }
