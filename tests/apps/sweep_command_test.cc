@@ -59,10 +59,15 @@ TEST(SweepCommand, EachPointGivesTheSummaryOfRunningItAlone) {
       if (at == std::string::npos) continue;  // a sweep column, not a summary field
       std::string value = json.substr(at + k.size() + 4, json.find_first_of(",\n", at) - at - k.size() - 4);
       if (value == "null" || value == "\"\"") value = "";
+      if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
       EXPECT_EQ(v, value) << "point " << row.at("point") << ": " << k;
       ++compared;
     }
-    EXPECT_EQ(compared, 14);  // every summary field but the two wall-clock ones
+    // Every summary field but the two wall-clock ones.
+    int fields = 0;
+    for (size_t at = json.find("\": "); at != std::string::npos; at = json.find("\": ", at + 1)) ++fields;
+    EXPECT_EQ(compared, fields - 2);
+    EXPECT_GE(compared, 14);
   }
   EXPECT_EQ(seen.size(), 8u);  // 8 different points
 }
@@ -177,9 +182,11 @@ TEST(SweepCommand, BadSweepsExit2NamingThePointAndFlagAndRunNothing) {
     const auto r = RunBraver(args);
     EXPECT_EQ(r.exit_status, 2) << name << ": " << r.output;
     EXPECT_FALSE(fs::exists(d + "/out/results.csv")) << name;
-    if (fs::exists(d + "/out/runs"))  // at most the points' config files: no run started
-      for (const auto& e : fs::recursive_directory_iterator(d + "/out/runs"))
+    if (fs::exists(d + "/out/runs")) {  // at most the points' config files: no run started
+      for (const auto& e : fs::recursive_directory_iterator(d + "/out/runs")) {
         EXPECT_TRUE(e.is_directory() || e.path().filename() == "config.yaml") << name << ": " << e.path();
+      }
+    }
     return r.output;
   };
   const std::string speed = "scenario: walk\nflags: {--duration: 1}\naxes:\n  - {flag: --speed, values: [0, 5]}\n";
