@@ -11,6 +11,7 @@
 #include "apps/base64.h"
 #include "apps/log_table.h"
 #include "apps/replay_template.h"
+#include "sweeps/point_outcome.h"  // JsonString
 #include "systems/framework/data_path.h"
 #include "systems/framework/input_error.h"
 
@@ -25,23 +26,15 @@ std::string ReadText(const std::string& path, const std::string& what) {
   return s.str();
 }
 
-// A JSON string literal; '<' as \u003c so that no "</script" can end the page's data block.
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (const unsigned char c : s) {
-    if (c == '"') o += "\\\"";
-    else if (c == '\\') o += "\\\\";
-    else if (c == '\n') o += "\\n";
-    else if (c == '<') o += "\\u003c";
-    else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += static_cast<char>(c);
-    }
+// A JSON string literal (the sweep's JsonString) with '<' as \u003c, so that no "</script" can
+// end the page's data block.
+std::string ScriptJsonString(const std::string& s) {
+  std::string o;
+  for (const char c : JsonString(s)) {
+    if (c == '<') o += "\\u003c";
+    else o += c;
   }
-  return o + "\"";
+  return o;
 }
 
 bool FitsFloat(double x) {
@@ -51,7 +44,7 @@ bool FitsFloat(double x) {
 }
 
 std::string ColumnJson(const std::string& name, const std::string& unit, const std::vector<double>& v, bool time) {
-  std::string head = "{\"name\":" + JsonString(name) + ",\"unit\":" + JsonString(unit);
+  std::string head = "{\"name\":" + ScriptJsonString(name) + ",\"unit\":" + ScriptJsonString(unit);
   bool constant = !v.empty() && std::isfinite(v[0]) && !time;
   bool fits = true;
   for (const double x : v) {
@@ -81,8 +74,8 @@ void ReplayPage::AddRun(const std::string& folder, const std::string& name, cons
   const std::string summary_path = (std::filesystem::path(folder) / "summary.json").string();
   const bool has_summary = std::filesystem::is_regular_file(summary_path);
 
-  std::string j = "{\"name\":" + JsonString(name) + ",\"folder\":" + JsonString(folder) + ",\"urdf\":" + JsonString(urdf) +
-                  ",\"summary\":" + (has_summary ? JsonString(ReadText(summary_path, "the summary")) : "null") +
+  std::string j = "{\"name\":" + ScriptJsonString(name) + ",\"folder\":" + ScriptJsonString(folder) + ",\"urdf\":" + ScriptJsonString(urdf) +
+                  ",\"summary\":" + (has_summary ? ScriptJsonString(ReadText(summary_path, "the summary")) : "null") +
                   ",\"rows\":" + std::to_string(log.rows()) + ",\"columns\":[";
   for (std::size_t c = 0; c < log.names().size(); ++c)
     j += (c ? "," : "") + ColumnJson(log.names()[c], log.units()[c], log.columns()[c], c == 0);
