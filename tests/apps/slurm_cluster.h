@@ -2,14 +2,18 @@
 // SlurmCluster: a real one-node Slurm on this machine for a test (../shared/TOOLCHAIN.md):
 // munged as user munge with its socket in a temporary folder, slurmctld and slurmd from a
 // slurm.conf in that folder (free ports, no cgroup plugins), SLURM_CONF pointing at it.
-// The daemons are stopped by their pid files when the object goes out of scope, and a watchdog
-// process (its own session) stops them too if the test process dies without doing so (a crash
-// or the ctest timeout), so no daemon outlives the test.
+// When the object goes out of scope, the jobs still queued or running are cancelled (so their
+// slurmstepd and job processes end), the daemons are stopped by their pid files, and whatever
+// process still carries this cluster's SLURM_CONF in its environment (a slurmstepd that outlived
+// slurmd, a job's own processes) is killed. A watchdog process (its own session) does the same
+// if the test process dies without doing so (a crash or the ctest timeout), so nothing outlives
+// the test.
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -48,8 +52,10 @@ class SlurmCluster {
         << " CPUs=2 State=UNKNOWN\nPartitionName=debug Nodes=" << h << " Default=YES MaxTime=INFINITE State=UP\n";
     setenv("SLURM_CONF", (dir_ + "/slurm.conf").c_str(), 1);
     // The watchdog: when this process is gone, stop whatever the pid files name.
-    Sh("setsid sh -c 'while kill -0 " + std::to_string(getpid()) + " 2>/dev/null; do sleep 1; done; " + StopCommand() +
-       "; rm -rf " + dir_ + "' >/dev/null 2>&1 < /dev/null &");
+    // (without SLURM_CONF in its own environment, so that it is not among the leftovers it kills)
+    Sh("env -u SLURM_CONF setsid sh -c 'while kill -0 " + std::to_string(getpid()) + " 2>/dev/null; do sleep 1; done; " + StopCommand() +
+       "; sleep 2; " + StopCommand("KILL") + "; " + KillLeftoversCommand() + "; rm -rf " + dir_ +
+       "' >/dev/null 2>&1 < /dev/null &");
     const std::string m = dir_ + "/munge/";
     if (Sh("runuser -u munge -- /usr/sbin/munged --socket=" + m + "munge.socket --pid-file=" + m + "munged.pid --log-file=" +
            m + "munged.log --seed-file=" + m + "munged.seed") != 0) {
@@ -67,9 +73,18 @@ class SlurmCluster {
   }
 
   ~SlurmCluster() {
+    if (error_.empty()) {  // cancel what is queued or running, and give its steps up to 10 s to end
+      Sh("squeue -h -o %i | xargs -r scancel >/dev/null 2>&1");
+      for (int i = 0; i < 100; ++i) {
+        const auto q = ChildProcess::Capture({"squeue", "-h", "-o", "%i"});
+        if (q.exit_status != 0 || q.output.find_first_not_of(" \n") == std::string::npos) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
     Sh(StopCommand());
     for (int i = 0; i < 100 && Running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
     Sh(StopCommand("KILL"));
+    for (pid_t p : Leftovers(conf())) kill(p, SIGKILL);
     unsetenv("SLURM_CONF");
     std::error_code ec;
     std::filesystem::remove_all(dir_, ec);
@@ -78,6 +93,25 @@ class SlurmCluster {
   // "" when the cluster is up, else what failed.
   const std::string& error() const { return error_; }
   const std::string& dir() const { return dir_; }
+  std::string conf() const { return dir_ + "/slurm.conf"; }
+  // Live processes other than this one whose environment holds SLURM_CONF=conf: slurmstepd
+  // (started by slurmd, whose environment it inherits) and the jobs' processes.
+  static std::vector<pid_t> Leftovers(const std::string& conf) {
+    const std::string needle = "SLURM_CONF=" + conf;
+    std::vector<pid_t> found;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator("/proc", ec)) {
+      const std::string name = e.path().filename();
+      if (name.empty() || !std::all_of(name.begin(), name.end(), ::isdigit)) continue;
+      const pid_t pid = std::stoi(name);
+      if (pid == getpid()) continue;
+      std::ifstream f(e.path() / "environ");
+      std::string env((std::istreambuf_iterator<char>(f)), {});
+      std::replace(env.begin(), env.end(), '\0', '\n');
+      if (("\n" + env + "\n").find("\n" + needle + "\n") != std::string::npos && Alive(pid)) found.push_back(pid);
+    }
+    return found;
+  }
   // The running daemons named by the pid files.
   std::vector<pid_t> Pids() const {
     std::vector<pid_t> pids;
@@ -121,6 +155,11 @@ class SlurmCluster {
     std::string c;
     for (const auto& p : PidFiles()) c += "[ -f " + p + " ] && kill -" + sig + " $(cat " + p + ") 2>/dev/null; ";
     return c + "true";
+  }
+  // The watchdog's form of Leftovers(): kill -9 every process whose environment names conf.
+  std::string KillLeftoversCommand() const {
+    return "for e in /proc/[0-9]*/environ; do tr \"\\\\0\" \"\\\\n\" < $e 2>/dev/null | grep -qx SLURM_CONF=" + conf() +
+           " && p=${e#/proc/} && kill -9 ${p%/environ} 2>/dev/null; done";
   }
 
   std::string dir_, error_;

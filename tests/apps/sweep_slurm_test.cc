@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <chrono>
+#include <thread>
+
 #include "tests/apps/slurm_cluster.h"
 #include "tests/apps/sweep_test_util.h"
 
@@ -18,9 +21,11 @@ TEST(SweepSlurm, ArrayJobOfChunksGivesTheLocalResults) {
   const auto local = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/local", "--jobs", "2"});
   ASSERT_EQ(local.exit_status, 0) << local.output;
   std::vector<pid_t> daemons;
+  std::string conf;
   {
     SlurmCluster cluster;
     ASSERT_EQ(cluster.error(), "");
+    conf = cluster.conf();
     daemons = cluster.Pids();
     ASSERT_EQ(daemons.size(), 3u);  // munged, slurmctld, slurmd
     const auto r = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/slurm", "--backend", "slurm", "--chunk", "3"});
@@ -36,11 +41,20 @@ TEST(SweepSlurm, ArrayJobOfChunksGivesTheLocalResults) {
     std::filesystem::create_directories(d + "/busy/slurm");
     std::ofstream(d + "/busy/slurm/job_id") << job << "\n";
     const auto busy = RunBraver({"sweep", EightPointSweep(d), "--out", d + "/busy", "--backend", "slurm"});
+    // Positive control of the leftover check below: the running job's slurmstepd is found.
+    bool stepd_seen = false;
+    for (int i = 0; i < 100 && !stepd_seen; ++i) {
+      stepd_seen = !SlurmCluster::Leftovers(conf).empty();
+      if (!stepd_seen) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    EXPECT_TRUE(stepd_seen) << "no process with SLURM_CONF=" << conf << " while job " << job << " runs";
     ChildProcess::Capture({"scancel", job});
     EXPECT_EQ(busy.exit_status, 2);
     EXPECT_THAT(busy.output, testing::HasSubstr("Slurm job " + job + " of an earlier run of this sweep is still queued or running"));
   }
   for (pid_t p : daemons) EXPECT_FALSE(SlurmCluster::Alive(p)) << "daemon " << p << " still runs";
+  // Nor a slurmstepd or a job's process (the sleep job above was running when the cluster stopped).
+  EXPECT_THAT(SlurmCluster::Leftovers(conf), testing::IsEmpty());
 }
 
 }  // namespace
