@@ -11,6 +11,7 @@
 #include "apps/cli.h"
 #include "apps/output_folder.h"
 #include "apps/sweep_command.h"
+#include "diagrams/controller_config_file.h"
 #include "sweeps/flat_json.h"
 #include "sweeps/manifest.h"
 #include "sweeps/parallel_backend.h"
@@ -26,6 +27,19 @@ struct Cell {
 
 std::string Num(double x) { return AxisNumber(x); }
 
+// The gait the points walk: the shipped controller config, or the file a --walk-arg passes as
+// `--config FILE` / `--config=FILE` (its errors name the file and key, exit 2).
+GaitConfig WalkGait(const std::vector<std::string>& walk_args) {
+  ControllerConfig config;
+  for (size_t i = 0; i < walk_args.size(); ++i) {
+    std::string file;
+    if (walk_args[i] == "--config" && i + 1 < walk_args.size()) file = walk_args[i + 1];
+    else if (walk_args[i].rfind("--config=", 0) == 0) file = walk_args[i].substr(9);
+    if (!file.empty()) LoadControllerConfig(file, &config);
+  }
+  return config.gait;
+}
+
 }  // namespace
 
 int PushMapCommand(const std::vector<std::string>& args) {
@@ -36,7 +50,7 @@ int PushMapCommand(const std::vector<std::string>& args) {
   SweepCli c;
   int directions = 8, phases = 8;
   std::string impulses = "2,4,6,8,10";
-  double speed = 0.1, push_at = 4.3, cycle = 0.4, after = 3.0;
+  double speed = 0.1, push_at = -1.0, cycle = -1.0, after = 3.0;  // push_at, cycle < 0: from the gait config
   std::vector<std::string> walk_args;
   AddSweepOptions(app, &c);
   app.add_option("--directions", directions, "push directions, evenly spaced from 0 deg (forward, +x) counter-clockwise")
@@ -44,9 +58,12 @@ int PushMapCommand(const std::vector<std::string>& args) {
   app.add_option("--impulses", impulses, "push impulses, N s, comma-separated (force = impulse / 0.1 s)")->capture_default_str();
   app.add_option("--phases", phases, "push start times per gait cycle")->capture_default_str()->check(CLI::Range(1, 100));
   app.add_option("--speed", speed, "commanded forward speed, m/s")->capture_default_str();
-  app.add_option("--push-at", push_at, "start of the phase-0 push, s (4.3: a cycle boundary of the gait, which starts at 0.3 s)")
-      ->capture_default_str()->check(CLI::Range(1.0, 600.0));
-  app.add_option("--cycle", cycle, "the gait cycle the phases divide, s (controller gait.cycle_s)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--push-at", push_at,
+                 "start of the phase-0 push, s (default: the first gait cycle boundary at or after 4 s, from the "
+                 "controller config's gait.start_s and cycle_s: 4.3 s with the shipped gait)")
+      ->check(CLI::Range(1.0, 600.0));
+  app.add_option("--cycle", cycle, "the gait cycle the phases divide, s (default: the controller config's gait.cycle_s)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--after", after, "simulated time after the latest push ends, s (recovery is judged on a 1 s hold)")
       ->capture_default_str()->check(CLI::Range(1.0, 60.0));
   app.add_option("--walk-arg", walk_args, "one more `run walk` argument for every point, repeatable, e.g. --walk-arg=--compensation --walk-arg=on");
@@ -60,6 +77,11 @@ int PushMapCommand(const std::vector<std::string>& args) {
     js.push_back(j);
   }
   if (js.empty()) throw InputError("--impulses needs at least one impulse, e.g. --impulses 2,4,6");
+  if (push_at < 0 || cycle < 0) {
+    const GaitConfig gait = WalkGait(walk_args);
+    if (cycle < 0) cycle = gait.cycle_s;
+    if (push_at < 0) push_at = gait.start_s + std::ceil((4.0 - gait.start_s) / gait.cycle_s - 1e-9) * gait.cycle_s;
+  }
   const double pulse = 0.1, duration = push_at + cycle + pulse + after;
   SweepPlan plan;
   plan.scenario = "walk";

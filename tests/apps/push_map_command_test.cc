@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tests/apps/sweep_test_util.h"
 
 namespace braver {
@@ -54,6 +56,29 @@ TEST(PushMapCommand, BadImpulsesExit2) {
   const auto r = RunBraver({"sweep", "push-map", "--out", Fresh("push_map_bad"), "--impulses", "2,x"});
   EXPECT_EQ(r.exit_status, 2);
   EXPECT_THAT(r.output, testing::HasSubstr("--impulses: 'x' is not a positive number of N s"));
+}
+
+// Without --push-at / --cycle the pushes follow the gait the points walk: the first cycle
+// boundary at or after 4 s (start_s + k cycle_s) and cycle_s, of the shipped config or of the
+// file passed with --walk-arg=--config=FILE.
+TEST(PushMapCommand, PushTimesFollowTheGaitConfig) {
+  const std::string d = Fresh("push_map_gait");
+  const auto shipped = RunBraver({"sweep", "push-map", "--out", d + "/a", "--directions", "1", "--impulses", "2",
+                                  "--phases", "2", "--dry-run"});
+  ASSERT_EQ(shipped.exit_status, 0) << shipped.output;
+  EXPECT_THAT(shipped.output, testing::HasSubstr(":start=4.3:duration=0.1"));  // 0.3 + 10 x 0.4
+  EXPECT_THAT(shipped.output, testing::HasSubstr(":start=4.5:duration=0.1"));  // half a cycle later
+  EXPECT_THAT(shipped.output, testing::HasSubstr("--duration 7.8"));           // 4.3 + 0.4 + 0.1 + 3
+  std::ofstream(d + "/gait.yaml") << "gait:\n  cycle_s: 0.44\n  start_s: 0.1\n";
+  const auto slow = RunBraver({"sweep", "push-map", "--out", d + "/b", "--directions", "1", "--impulses", "2",
+                               "--phases", "2", "--walk-arg=--config=" + d + "/gait.yaml", "--dry-run"});
+  ASSERT_EQ(slow.exit_status, 0) << slow.output;
+  EXPECT_THAT(slow.output, testing::HasSubstr(":start=4.06:duration=0.1"));  // 0.1 + 9 x 0.44
+  EXPECT_THAT(slow.output, testing::HasSubstr(":start=4.28:duration=0.1"));
+  std::ofstream(d + "/bad.yaml") << "gait:\n  cycle_s: 0\n";
+  const auto bad = RunBraver({"sweep", "push-map", "--out", d + "/c", "--walk-arg=--config=" + d + "/bad.yaml", "--dry-run"});
+  EXPECT_EQ(bad.exit_status, 2) << bad.output;
+  EXPECT_THAT(bad.output, testing::HasSubstr("cycle_s"));
 }
 
 }  // namespace
