@@ -15,6 +15,7 @@
 #include "sweeps/parallel_backend.h"
 #include "sweeps/slurm_backend.h"
 #include "sweeps/sweep_file.h"
+#include "systems/framework/data_path.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -123,6 +124,11 @@ int RunSweepPlan(const SweepPlan& plan, const SweepCli& c, SweepReport* report) 
             << " ok, " << r.fell << " fell, " << r.failed << " failed; wrote " << c.out << "/results.csv and "
             << c.out << "/results.md\n";
   for (const auto& f : r.failures) std::cerr << "braver sweep: failed: " << f << "\n";
+  // The metrics against each axis (scripts/plot_sweep.py); a sweep without plots is still whole.
+  const std::string plot = "/usr/bin/python3 " + ParallelBackend::Quote(DataPath("scripts/plot_sweep.py")) + " " +
+                           ParallelBackend::Quote(c.out);
+  if (std::system(plot.c_str()) == 0) std::cout << "sweep: wrote " << c.out << "/plot_<axis>.png per axis\n";
+  else std::cerr << "braver sweep: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
   return r.failed ? 4 : 0;
 }
 

@@ -15,7 +15,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/diagrams/sweeps)
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/diagrams/sweeps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/diagrams/sweeps)
 endif()
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/scripts/plot_log.py ${CMAKE_SOURCE_DIR}/scripts/report_figures.py
-        ${CMAKE_SOURCE_DIR}/scripts/plot_push_map.py DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/scripts)
+        ${CMAKE_SOURCE_DIR}/scripts/plot_push_map.py ${CMAKE_SOURCE_DIR}/scripts/plot_sweep.py DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/scripts)
 install(FILES ${CMAKE_SOURCE_DIR}/reports/paper_results.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/braver/reports)
 
 install(EXPORT braverTargets NAMESPACE braver:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/braver)

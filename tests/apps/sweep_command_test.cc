@@ -70,6 +70,9 @@ TEST(SweepCommand, EachPointGivesTheSummaryOfRunningItAlone) {
     EXPECT_GE(compared, 14);
   }
   EXPECT_EQ(seen.size(), 8u);  // 8 different points
+  // A plot per axis (each takes two values), with the axis's name in the file's.
+  for (const char* axis : {"speed", "foot_placement.k_v", "amp"})
+    EXPECT_GT(std::filesystem::file_size(LocalSweep() + "/plot_" + axis + ".png"), 10000u) << axis;
 }
 
 TEST(SweepCommand, AKilledSweepResumesWithoutRerunningFinishedPoints) {
