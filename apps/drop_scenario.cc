@@ -67,6 +67,7 @@ int DropScenario(const std::vector<std::string>& args) {
   const Context& log_ctx = sim.context().Of(*d.log);
   const double g = po.plant.gravity ? po.plant.gravity_magnitude : 0.0;
   DropSummary s = SummarizeDrop(*d.log, log_ctx, plant.initial_state().mass, g);
+  s.engine = PlantEngineName(po.plant.engine);
   s.wall_time_s = wall;
   s.realtime_factor = wall > 0 ? r.time / wall : 0.0;
   s.fell = r.stopped;

@@ -140,6 +140,7 @@ std::string ToJson(const DropSummary& s) {
   auto field = [&](const char* k, const std::string& v, bool last = false) {
     o += std::string("  \"") + k + "\": " + v + (last ? "\n" : ",\n");
   };
+  field("engine", "\"" + s.engine + "\"");
   field("duration_s", Num(s.duration_s));
   field("initial_torso_height_m", Num(s.initial_torso_height_m));
   field("final_torso_height_m", Num(s.final_torso_height_m));

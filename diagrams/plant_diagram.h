@@ -66,6 +66,7 @@ PlantDiagramOptions DropPlantOptions(const DropOptions& options);
 //   settled            over the window: the torso height varies by < 1 mm, |base_vz| < 0.01 m/s,
 //                      and both feet carry load in every sample
 struct DropSummary {
+  std::string engine = "simbody";      // the plant's physics engine (set by the caller): simbody | mujoco
   double duration_s = 0.0;             // s, simulated
   double initial_torso_height_m = 0.0;
   double final_torso_height_m = 0.0;

@@ -41,6 +41,8 @@ const char* kWalkArgs = R"(Keyword arguments (the flags of `braver run walk`, sa
     seed=1                seed of every random source (sensor noise)
     urdf=''               robot model (default plants/models/braver.urdf)
     qp_solver='dense'     torque QP backend: 'dense' | 'ipopt'
+    engine='simbody'      physics engine of the plant: 'simbody' (Hunt-Crossley contact) | 'mujoco'
+                          (MuJoCo's soft contact); the summary records it as 'engine'
     extend=None           extend(builder): called with the loop's DiagramBuilder before it is built,
                           to add your own blocks beside the paper's (a braver.LeafSystem observer,
                           a LogSink of your own), e.g. b.add_system(obs); b.connect("proposed.wrench", "obs.u")
@@ -86,7 +88,7 @@ class Kwargs {
       if (!used_.count(key) && !extra_.count(key)) {
         throw InputError("unknown walk option '" + key + "'; valid options: speed, lateral_speed, duration, "
                          "disturbances, loads, observers, estimator, gm_cutoff, maf, compensation, state, "
-                         "observer_state, gyro_noise, config, seed, urdf, qp_solver, extend");
+                         "observer_state, gyro_noise, config, seed, urdf, qp_solver, engine, extend");
       }
     }
   }
@@ -122,6 +124,7 @@ WalkOptions ToWalkOptions(const py::kwargs& kw, std::set<std::string> extra = {}
   o.imu.seed = k.Get<unsigned long>("seed", 1, "a non-negative integer");
   o.plant.urdf_path = k.Get<std::string>("urdf", "", "a file path");
   o.qp_solver = k.Choice("qp_solver", o.qp_solver, {"dense", "ipopt"});
+  o.plant.engine = ParsePlantEngine(k.Choice("engine", PlantEngineName(o.plant.engine), {"simbody", "mujoco"}));
   if (k.Has("config")) {
     py::handle c = k.Raw("config");
     if (py::isinstance<py::str>(c)) {
@@ -151,6 +154,7 @@ struct PyWalkLoop {
   WalkLoop loop;
   std::unique_ptr<PySimulator> sim;
   double speed = 0.0;
+  std::string engine;  // summary.json's engine
 };
 
 void WriteRun(const std::string& out, const LogSink& log, const Context& ctx, const WalkSummary& s) {
@@ -175,7 +179,9 @@ void BindDiagrams(py::module_& m) {
       .def_property_readonly("observer_names", [](const PyWalkLoop& w) { return w.loop.observer_names; },
                              "log names of the observers: proposed, gm10, ...")
       .def("summary", [](PyWalkLoop& w) {
-             return SummaryDict(SummarizeWalkRun(w.loop, w.sim->sim(), w.sim->last_result(), w.speed, w.sim->wall_time()));
+             WalkSummary s = SummarizeWalkRun(w.loop, w.sim->sim(), w.sim->last_result(), w.speed, w.sim->wall_time());
+             s.engine = w.engine;
+             return SummaryDict(s);
            }, "the run so far summarized as summary.json (fell, mean_speed_x, max_abs_roll, ...)")
       .def("__iter__", [](py::object self) {
         return py::iter(py::make_tuple(self.attr("diagram"), self.attr("simulator")));
@@ -197,6 +203,7 @@ the disturbance observers, as `braver run walk` wires it, ready to step:
     const WalkOptions o = ToWalkOptions(kw);
     w->loop = BuildWalkLoop(o);
     w->speed = o.speed;
+    w->engine = PlantEngineName(o.plant.engine);
     w->sim = std::make_unique<PySimulator>(*w->loop.diagram);
     AddFallDetector(w->sim->sim(), *w->loop.plant);
     return w;
@@ -208,7 +215,7 @@ Runs the closed loop for `duration` seconds (or until it falls) exactly as `brav
 with the same flags: `summary` is the dict of summary.json (fell, fall_time_s, reason,
 duration_s, mean_speed_x, lateral_drift_m, drift_x_m, yaw_drift_rad, max_abs_roll,
 max_abs_pitch, height_min, height_max, height_initial, qp_failures, wall_time_s,
-realtime_factor; not the push_recovery_s and push_peak_dv the CLI adds for pushes), `log` the columns of log.csv as {name: float64 array} (names without the
+realtime_factor, engine; not the push_recovery_s and push_peak_dv the CLI adds for pushes), `log` the columns of log.csv as {name: float64 array} (names without the
 units: 't', 'base_x', ..., 'f_ext_proposed_y'). Nothing is written unless out='DIR' (then
 DIR/log.csv and DIR/summary.json, byte for byte as the command-line program writes them).
 

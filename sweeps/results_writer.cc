@@ -36,7 +36,11 @@ void ResultsWriter::Write(const std::string& dir, const SweepPlan& plan,
   csv << "point,id";
   for (const auto& a : plan.axis_names) csv << "," << CsvCell(a);
   csv << ",status,exit_status";
-  for (const auto& f : fields) csv << "," << CsvCell(f);
+  for (const auto& f : fields) {
+    // A field named like an axis (the `engine` of an --engine axis) gets its own column name.
+    const bool clash = std::find(plan.axis_names.begin(), plan.axis_names.end(), f) != plan.axis_names.end();
+    csv << "," << CsvCell(clash ? "summary." + f : f);
+  }
   csv << ",point_wall_s,run_dir,error\n";
   int ok = 0, fell = 0, failed = 0, pending = 0;
   for (size_t i = 0; i < plan.points.size(); ++i) {

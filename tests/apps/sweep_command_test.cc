@@ -1,7 +1,8 @@
 // `braver sweep` end to end with the real executable: each point's summary equals the point run
 // alone; a killed sweep resumes without rerunning finished points; GNU parallel gives the same
 // results as the local pool; failures (a bad run, a timeout) are recorded and retried on
-// request; bad sweeps exit 2 before anything runs; `run observers --jobs` gives the same table.
+// request; bad sweeps exit 2 before anything runs; --engine as an axis and as a fixed flag;
+// `run observers --jobs` gives the same table.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <set>
 #include <thread>
 
@@ -203,6 +205,56 @@ TEST(SweepCommand, BadSweepsExit2NamingThePointAndFlagAndRunNothing) {
               HasSubstr("scenario 'filter-demo' cannot be swept; valid scenarios: walk, drop, observers"));
   EXPECT_THAT(rejected("yaml", "scenario: walk\naxes: [\n"), HasSubstr("not valid YAML"));
   EXPECT_THAT(rejected("backend", speed, {"--backend", "pbs"}), HasSubstr("--backend"));
+}
+
+// --engine as an axis: each point runs on its engine (the summary's engine, in the column
+// summary.engine, is the axis value; the engines' physics differ) and gives the summary of running
+// it alone; as a fixed flag on `run walk` and `run drop`, every point runs on MuJoCo; a bad engine
+// exits 2 naming the point.
+TEST(SweepCommand, EngineIsAnAxisOrAFixedFlag) {
+  const std::string d = Fresh("sweep_engine");
+  std::ofstream(d + "/axis.yaml") << "scenario: walk\nflags: {--duration: 0.6}\n"
+                                     "axes:\n  - {flag: --engine, values: [simbody, mujoco]}\n";
+  auto r = RunBraver({"sweep", d + "/axis.yaml", "--out", d + "/axis", "--jobs", "2"});
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::vector<Row> axis = ReadResults(d + "/axis");
+  ASSERT_EQ(axis.size(), 2u);
+  for (const Row& row : axis) {
+    EXPECT_EQ(row.at("summary.engine"), row.at("engine"));
+    const auto alone = RunBraver({"run", "walk", "--duration", "0.6", "--engine", row.at("engine"), "--out", d + "/alone"});
+    ASSERT_EQ(alone.exit_status, 0) << alone.output;
+    const std::string json = ReadFile(d + "/alone/summary.json");
+    EXPECT_THAT(json, HasSubstr("\"engine\": \"" + row.at("engine") + "\""));
+    for (const char* k : {"height_min", "drift_x_m", "max_abs_pitch", "mean_speed_x"}) {
+      EXPECT_THAT(json, HasSubstr("\"" + std::string(k) + "\": " + row.at(k) + ",")) << row.at("engine") << ": " << k;
+    }
+  }
+  EXPECT_EQ(axis[0].at("engine"), "simbody");
+  EXPECT_EQ(axis[1].at("engine"), "mujoco");
+  // Different contact models: the torso's lowest point differs by far more than round-off.
+  EXPECT_GT(std::abs(std::stod(axis[0].at("height_min")) - std::stod(axis[1].at("height_min"))), 1e-5);
+
+  std::ofstream(d + "/fixed.yaml") << "scenario: walk\nflags: {--duration: 0.6, --engine: mujoco}\n"
+                                      "axes:\n  - {flag: --speed, values: [0.05, 0.1]}\n";
+  r = RunBraver({"sweep", d + "/fixed.yaml", "--out", d + "/fixed", "--jobs", "2"});
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  const std::vector<Row> fixed = ReadResults(d + "/fixed");
+  ASSERT_EQ(fixed.size(), 2u);
+  for (const Row& row : fixed) EXPECT_EQ(row.at("engine"), "mujoco");
+  // The default speed (0.05 m/s) on MuJoCo is the axis sweep's MuJoCo point.
+  for (const char* k : {"height_min", "height_max", "drift_x_m", "lateral_drift_m", "max_abs_roll", "max_abs_pitch"}) {
+    EXPECT_EQ(fixed[0].at(k), axis[1].at(k)) << k;
+  }
+  std::ofstream(d + "/drop.yaml") << "scenario: drop\nflags: {--duration: 0.3, --engine: mujoco}\n";
+  r = RunBraver({"sweep", d + "/drop.yaml", "--out", d + "/drop"});
+  ASSERT_EQ(r.exit_status, 0) << r.output;
+  EXPECT_EQ(ReadResults(d + "/drop").at(0).at("engine"), "mujoco");
+
+  std::ofstream(d + "/bad.yaml") << "scenario: walk\naxes:\n  - {flag: --engine, values: [mujoco, bullet]}\n";
+  r = RunBraver({"sweep", d + "/bad.yaml", "--out", d + "/bad"});
+  EXPECT_EQ(r.exit_status, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("point 1 (engine=bullet): --engine: "));
+  EXPECT_FALSE(fs::exists(d + "/bad/results.csv"));
 }
 
 TEST(SweepCommand, DryRunPrintsEveryPointAndRunsNone) {

@@ -114,8 +114,8 @@ TEST(Drop, SettlesAndTheContactForcesCarryTheWeight) {
   EXPECT_LT((j.q - o.hold.q_ref).cwiseAbs().maxCoeff(), 0.15);
   // The summary's JSON carries the figures.
   const std::string json = ToJson(s);
-  for (const char* key : {"\"duration_s\"", "\"final_torso_height_m\"", "\"contact_force_sum_n\"", "\"weight_n\"",
-                          "\"contact_force_relative_error\"", "\"settled\": true", "\"wall_time_s\"", "\"realtime_factor\""})
+  for (const char* key : {"\"engine\": \"simbody\"", "\"duration_s\"", "\"final_torso_height_m\"", "\"contact_force_sum_n\"",
+                          "\"weight_n\"", "\"contact_force_relative_error\"", "\"settled\": true", "\"wall_time_s\"", "\"realtime_factor\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
 }
 

@@ -67,5 +67,36 @@ TEST(ResultsWriter, OneRowPerPointWithEverySummaryField) {
   EXPECT_THAT(Read(dir + "/results.md"), testing::HasSubstr("4 points, 1 ok, 1 fell, 1 failed, 1 not run"));
 }
 
+// An --engine axis and the summary's own `engine` field: two columns, the field's headed
+// summary.engine, each holding its own value.
+TEST(ResultsWriter, ASummaryFieldNamedLikeAnAxisGetsItsOwnColumn) {
+  const std::string dir = testing::TempDir() + "/results_writer_clash";
+  std::filesystem::remove_all(dir);
+  SweepPlan plan;
+  plan.scenario = "walk";
+  plan.axis_names = {"engine"};
+  std::vector<std::optional<PointOutcome>> outcomes;
+  SweepPoint p;
+  p.index = 0;
+  p.axis_values = {{"engine", "mujoco"}};
+  p.args = {"run", "walk", "--engine", "mujoco"};
+  p.Seal();
+  std::filesystem::create_directories(dir + "/runs/" + p.id);
+  std::ofstream(dir + "/runs/" + p.id + "/summary.json") << "{\"engine\": \"recorded\", \"fell\": false}";
+  PointOutcome o;
+  o.key = p.key;
+  o.exit_status = 0;
+  o.wall_s = 0.5;
+  outcomes.push_back(o);
+  plan.points.push_back(p);
+  ResultsWriter::Write(dir, plan, outcomes);
+  std::istringstream lines(Read(dir + "/results.csv"));
+  std::string header, row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  EXPECT_EQ(header, "point,id,engine,status,exit_status,summary.engine,fell,point_wall_s,run_dir,error");
+  EXPECT_EQ(row, "0," + p.id + ",mujoco,ok,0,recorded,false,0.5,runs/" + p.id + ",");
+}
+
 }  // namespace
 }  // namespace braver
