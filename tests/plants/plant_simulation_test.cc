@@ -1,7 +1,8 @@
 // What every PlantSimulation must do, on each engine (SimbodyPlant, MujocoPlant): free fall, the
 // drop on the vertical gantry (the feet carry m g), the fixed gantry, momentum from a known
 // wrench, accelerations against RobotModel (our own CRBA/RNEA), clamping, state round trip, the
-// rope (slack at rest, tension only when stretched) and the box (its weight only in its window).
+// rope (slack at rest, tension only when stretched, the cart ringing on it as the closed form of a
+// damped oscillator) and the box (its weight only in its window).
 #include "plants/plant_simulation.h"
 
 #include <gmock/gmock.h>
@@ -260,6 +261,52 @@ TEST_P(PlantSimulationTest, RopePullsOnlyWhenStretched) {
     EXPECT_GE(o.rope_tension, 0.0);
   }
   EXPECT_TRUE(was_slack);  // the frictionless cart rolled towards the robot
+}
+
+// The cart on a horizontal rope, released stretched by d from rest with no friction, is a damped
+// oscillator while the rope is taut: s'' = -(k/m) s - (b/m) s' for the stretch s, so
+// s(t) = d e^(-z w t) (cos(w_d t) + z / sqrt(1 - z^2) sin(w_d t)), w = sqrt(k/m), z = b / (2 sqrt(k m)),
+// w_d = w sqrt(1 - z^2); the tension k s + b s' reaches 0 at t_slack (before s does), and from then
+// on the cart coasts at -s'(t_slack). Each engine follows the closed form: the rope and the cart
+// integrate the same on both (the rope is evaluated at each step's start on MuJoCo, as Simbody's
+// semi-explicit Euler evaluates its forces).
+TEST_P(PlantSimulationTest, TheCartRingsOnItsRopeAsADampedOscillator) {
+  PlantConfig config = Config();
+  config.gantry = Gantry::kFixedTorso;
+  config.initial_torso_height = 0.5;  // feet in the air: nothing but the rope acts on the cart
+  config.cart.enabled = true;
+  config.cart.friction = 0.0;
+  config.cart.attachment_height = 0.5 + config.cart.torso_attachment.z();  // a horizontal rope
+  const double d = 0.02, k = config.cart.rope_stiffness, b = config.cart.rope_damping, m = config.cart.mass;
+  config.cart.initial_distance = config.cart.rope_rest_length + d;
+  const auto plant = MakePlantSimulation(config);
+  ASSERT_NEAR(plant->state().rope_length - config.cart.rope_rest_length, d, 1e-12);
+  const double w = std::sqrt(k / m), z = b / (2.0 * std::sqrt(k * m)), wd = w * std::sqrt(1.0 - z * z);
+  auto stretch = [&](double t) {
+    return d * std::exp(-z * w * t) * (std::cos(wd * t) + z / std::sqrt(1.0 - z * z) * std::sin(wd * t));
+  };
+  auto rate = [&](double t) { return -d * w / std::sqrt(1.0 - z * z) * std::exp(-z * w * t) * std::sin(wd * t); };
+  auto tension = [&](double t) { return k * stretch(t) + b * rate(t); };
+  double lo = 0.0, hi = M_PI / (2.0 * wd);  // tension > 0 at lo, < 0 at hi
+  for (int i = 0; i < 60; ++i) (tension(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+  const double t_slack = lo, v_slack = -rate(t_slack);
+  double worst = 0.0, first_slack = -1.0;
+  const double x0 = plant->state().cart_position.x();
+  for (int i = 1; i <= 100; ++i) {
+    const double t = i * kTick;
+    plant->AdvanceTo(t);
+    const PlantState& s = plant->state();
+    const double travelled = d - stretch(std::min(t, t_slack)) + v_slack * std::max(0.0, t - t_slack);
+    EXPECT_NEAR(s.cart_position.x() - x0, travelled, 2e-4) << "t = " << t;
+    if (t < t_slack - kTick) worst = std::max(worst, std::abs(s.rope_tension - tension(t)));
+    if (first_slack < 0.0 && s.rope_tension == 0.0) first_slack = t;
+  }
+  std::printf("%s cart on its rope: tension within %.3f N of the closed form (k d = %.0f N), slack at %.3f s "
+              "(closed form %.4f s), coasting at %.4f m/s (closed form %.4f)\n",
+              Engine(), worst, k * d, first_slack, t_slack, plant->state().cart_velocity.x(), v_slack);
+  EXPECT_LT(worst, 0.01 * k * d);
+  EXPECT_NEAR(first_slack, t_slack, kTick);
+  EXPECT_NEAR(plant->state().cart_velocity.x(), v_slack, 0.005 * v_slack);
 }
 
 TEST_P(PlantSimulationTest, BoxAddsItsWeightDuringItsWindowOnly) {
