@@ -63,7 +63,7 @@ enum class PlantEngine {
 // solimp[1] at r >= solimp[2] m (d = 1 would be a hard contact). At rest the penetration is
 // about ((1 - d) / d) a0 / k, a0 the foot's acceleration the contact prevents (large on
 // BRAVER's light shanks): MuJoCo's default time constant of 20 ms sinks the feet of the
-// standing robot 3.1 mm, 5 ms 0.55 mm (measured, tests/plants/mujoco_plant_test.cc), near the
+// standing robot 3.1 mm, 5 ms 0.55 mm (measured: the drop of tests/plants/plant_simulation_test.cc), near the
 // Simbody plant's 0.8 mm; 5 ms is 10 plant steps, above MuJoCo's stability floor of 2 steps.
 struct MujocoContactConfig {
   double timeconst = 0.005;  // s, solref[0] (assumed, see above)
