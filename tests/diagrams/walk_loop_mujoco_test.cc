@@ -151,17 +151,29 @@ TEST(WalkLoopMujoco, ProposedHasTheLowestMseUnderGyroNoise) {
 
 // `run drag` on MuJoCo: every variant walks, the compensating ones drag the cart with its
 // friction through the rope's slope (6.40 N, see compensation_comparison_test.cc), and either
-// compensation pitches the torso less than none (the paper's claim). Measured, not asserted (see
-// the README's engine comparison): without compensation the robot drags with a mean 5.3 N only,
-// and the proposed estimate's RMSE in x is 4.1 N (GM 0.9 N); the order of the pitch RMS between
-// GM and the proposed estimator is not Simbody's.
+// compensation pitches the torso less than none (the paper's claim). The proposed estimate is
+// the truth through its own 0.4 s moving average (eq. 18) to 0.3 N in x (0.05 N measured); its
+// RMSE against the instantaneous truth is the stride-rate oscillation of the rope's pull that
+// MuJoCo's closed loop sustains (the 7 kg cart's rope rings at 2.69 Hz, next to the 2.5 Hz stride
+// frequency, which the one-cycle average cannot see), measured, not asserted, and so is the order
+// of GM and the proposed estimator, which is not Simbody's (the README's engine comparison).
 TEST(WalkLoopMujoco, DraggingTheCartPullsWithItsFriction) {
   CompensationComparisonOptions o;
   o.walk.plant.engine = PlantEngine::kMujoco;
   ApplyLoadSpec("cart", &o.walk.plant);
   o.walk.speed = 0.1;
   o.walk.duration_s = 8.0;
-  const auto variants = CompareCompensation(o);
+  double proposed_to_average = -1.0;
+  const auto variants = CompareCompensation(o, [&](const std::string& name, const WalkResult& r) {
+    if (name == "proposed") {
+      proposed_to_average = LogRmseToMovingAverage(*r.loop.log, r.log_context(), "f_ext_proposed_x", "f_ext_true_x",
+                                                   200, o.t0_s);
+    }
+  });
+  std::printf("MuJoCo drag proposed: f_x against the truth through the 0.4 s moving average, RMSE %.3f N\n",
+              proposed_to_average);
+  EXPECT_GE(proposed_to_average, 0.0);
+  EXPECT_LT(proposed_to_average, 0.3);
   ASSERT_GE(variants.size(), 3u);
   ASSERT_EQ(variants[0].name, "off");
   ASSERT_EQ(variants[1].name, "gm10");
