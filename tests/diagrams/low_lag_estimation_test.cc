@@ -85,12 +85,13 @@ TEST(LowLagEstimation, SeesThePushAtItsSizeAndWithoutDelay) {
   EXPECT_LE(c_low - c_true, 0.05);
 }
 
-// No disturbance: the estimate's fluctuation (RMS about its mean) is the noise floor, at most
-// 0.3 N per force axis and 0.15 N m per torque axis, at three speeds and two other gait cycles
-// (set through the controller's config; eq. 18's window and the tables follow it). The mean
-// is the front end's own bias (the vertical force: 0.4-0.6 N; the proposed estimator has the
-// same), so the RMS is asserted on x, y and the torques and the vertical mean against the
-// proposed estimator's.
+// No disturbance: the estimate's RMS (about zero, the truth) is the noise floor, at most 0.3 N
+// per force axis and 0.15 N m per torque axis, at three speeds and two other gait cycles (set
+// through the controller's config; eq. 18's window and the tables follow it). Measured: at most
+// 0.14 N and 0.09 N m. The proposed estimator's vertical RMS, printed beside it, is its
+// front end's +0.5 N bias (the 15 N contact threshold; low_lag_estimator.h), which the low-lag
+// front end does not have: its mean is asserted within 0.1 N / 0.02 N m of zero (measured:
+// at most 0.06 N, 0.001 N m).
 struct FloorCase {
   double speed, cycle;
 };
@@ -117,16 +118,11 @@ TEST_P(NoiseFloor, IsWithinTheBound) {
   const char* cols[] = {"f_ext_%s_x", "f_ext_%s_y", "f_ext_%s_z", "tau_ext_%s_x", "tau_ext_%s_y", "tau_ext_%s_z"};
   for (int a = 0; a < 6; ++a) {
     const std::string c = ObserverColumn(cols[a], "lowlag");
-    const double mean = LogMean(log, ctx, c, 2.0);
-    const double spread = LogRms(log, ctx, c, mean, 2.0), rms = LogRms(log, ctx, c, 0.0, 2.0);
-    std::printf(" %s RMS %.3f (about its mean %.3f)", c.c_str(), rms, spread);
-    const double bound = a < 3 ? 0.3 : 0.15;
-    EXPECT_LE(spread, bound) << c;
-    if (a != 2) {
-      EXPECT_LE(rms, bound) << c;
-    } else {
-      EXPECT_NEAR(mean, LogMean(log, ctx, ObserverColumn(cols[a], "proposed"), 2.0), 0.05);
-    }
+    const double rms = LogRms(log, ctx, c, 0.0, 2.0), mean = LogMean(log, ctx, c, 2.0);
+    std::printf(" %s RMS %.3f (mean %+.3f; proposed RMS %.3f)", c.c_str(), rms, mean,
+                LogRms(log, ctx, ObserverColumn(cols[a], "proposed"), 0.0, 2.0));
+    EXPECT_LE(rms, a < 3 ? 0.3 : 0.15) << c;
+    EXPECT_LE(std::abs(mean), a < 3 ? 0.1 : 0.02) << c;
   }
   std::printf("\n");
 }

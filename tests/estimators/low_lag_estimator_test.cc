@@ -51,20 +51,22 @@ TEST(LowLagEstimatorTest, HasTheProposedEstimatorsPorts) {
 TEST(LowLagEstimatorTest, SmoothingFollowsTheGyroNoise) {
   LowLagEstimatorConfig c;
   const Eigen::Vector3d floors(0.04, 0.04, 0.10);
-  c.kf.gyro_noise = 0.01;  // the default: 0.3 * 0.1 = 0.03 s < the floors
+  c.kf.gyro_noise = 0.01;  // the default: 0.2 * 0.1 = 0.02 s < the floors
   EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(floors));
   c.kf.gyro_noise = 1.0;  // eq. 32
-  EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(Eigen::Vector3d::Constant(0.30)));
-  c.kf.gyro_noise = 0.25;
+  EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(Eigen::Vector3d::Constant(0.20)));
+  c.kf.gyro_noise = 0.5625;  // 0.2 * 0.75
   EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(Eigen::Vector3d(0.15, 0.15, 0.15)));
-  c.kf.gyro_noise = 4.0;  // 0.6 s: capped at one gait cycle
+  c.kf.gyro_noise = 0.09;  // 0.06 s: above the x, y floors, below the vertical one
+  EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(Eigen::Vector3d(0.06, 0.06, 0.10)));
+  c.kf.gyro_noise = 9.0;  // 0.6 s: capped at one gait cycle
   EXPECT_TRUE(LowLagSmoothing(floors, c).isApprox(Eigen::Vector3d::Constant(0.4)));
-  // The blocks get the windows: 0.30 s = 150 samples at 1 rad/s.
+  // The blocks get the windows: 0.20 s = 100 samples at 1 rad/s.
   c.kf.gyro_noise = 1.0;
   const auto d = BuildLowLagEstimator(c);
   const auto* torque = dynamic_cast<const GaitNoiseCanceller*>(d->FindChild("canceller_torque"));
   ASSERT_NE(torque, nullptr);
-  EXPECT_EQ(torque->windows(), Eigen::Vector3i::Constant(150));
+  EXPECT_EQ(torque->windows(), Eigen::Vector3i::Constant(100));
   EXPECT_EQ(torque->bins(), 200);
 }
 
@@ -79,8 +81,14 @@ TEST(LowLagEstimatorTest, ABadGaitCycleIsNamed) {
   }
 }
 
+// The low-lag front end keeps every leg's force; the proposed estimator keeps the paper's policy.
+TEST(LowLagEstimatorTest, KeepsEveryLegsForce) {
+  EXPECT_EQ(LowLagEstimatorConfig{}.forces.contact, ContactPolicy::kAllLegs);
+  EXPECT_EQ(DisturbanceEstimatorConfig{}.forces.contact, ContactPolicy::kPlannedOrLoaded);
+}
+
 // On the flying plant under a constant wrench at the torso CoM (both legs swinging: nothing to
-// cancel), the raw estimates of both diagrams are identical (one front end), and the low-lag
+// cancel), the raw estimates of both diagrams, configured alike, are identical (one front end), and the low-lag
 // estimate is the truth (about the robot's CoM, turning with the torso) through the stage's
 // short moving average: within 0.02 N / 0.005 N m of the per-axis mean of the last W_i truths.
 TEST(LowLagEstimatorTest, SharesTheFrontEndAndTracksTheFlyingPlantsWrench) {
@@ -89,6 +97,7 @@ TEST(LowLagEstimatorTest, SharesTheFrontEndAndTracksTheFlyingPlantsWrench) {
   lc.kf.attitude_noise = 1e-5;
   DisturbanceEstimatorConfig pc;
   pc.kf = lc.kf;
+  pc.forces = lc.forces;  // the low-lag front end keeps every leg's force (low_lag_estimator.h)
   std::vector<std::unique_ptr<Diagram>> est;
   est.push_back(BuildLowLagEstimator(lc));
   est.push_back(BuildDisturbanceEstimator(pc));
