@@ -173,12 +173,14 @@ TEST(LowLagEstimation, ThePapersGyroNoise) {
 
 // Compensation by the low-lag estimate (--estimator lowlag --compensation on) against the
 // proposed one's, the same walks otherwise: a constant 10 N lateral force from 2 s (the lateral
-// tracking error RMS about the start), and the forward 75 N and lateral 65 N pushes of 0.1 s
-// at 5 s (the recovery time of push_recovery.h) with the paper's trunk-only compensation
-// (foot_placement.k_ext = 0). With the default k_ext = 1 the foot placement shifts its targets
-// by f_ext z0 / (m g), the equilibrium under a sustained force: fed a 0.1 s push at its full
-// size, that shift (0.29 m for 65 N) throws the feet; both estimators then fall under the 75 N
-// and 60 N forward pushes, and the low-lag one also under the 65 N lateral push (issue 11 notes).
+// tracking error RMS about the start), and 0.1 s pushes at 5 s (the recovery time of
+// push_recovery.h). With the default foot_placement.k_ext = 1 the foot placement shifts its
+// targets by f_ext z0 / (m g), the equilibrium under a sustained force: fed a 0.1 s push at its
+// full size, that shift throws the feet. Both survive 30 N forward and lateral pushes, and the
+// low-lag estimate recovers sooner (measured 0.72 s against 1.20 s forward, 0.04 s against
+// 0.42 s lateral); from 40 N forward and 50 N lateral the low-lag one falls where the proposed
+// one (whose moving average shows a 40 N push as 10 N spread over 0.4 s) recovers. With the
+// paper's trunk-only compensation (k_ext = 0) both recover from 75 N forward and 65 N lateral.
 WalkResult Compensated(const std::string& estimator, double duration, const std::string& disturbance, double k_ext = 1.0) {
   WalkOptions o = Walk(duration, {disturbance});
   o.compensation = true;
@@ -199,26 +201,36 @@ TEST(LowLagEstimation, CompensatesTheLateralStepNoWorse) {
   EXPECT_LE(rms[1], rms[0]);
 }
 
-class CompensatedPush : public ::testing::TestWithParam<char> {};
+struct PushCase {
+  char axis;
+  const char* amp;  // N
+  double k_ext;
+  double slack;     // s: how much later than the proposed estimator's the recovery may be
+};
+
+class CompensatedPush : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(CompensatedPush, IsRecoveredAsSoon) {
-  const char axis = GetParam();
-  const std::string push = std::string("force:") + axis + ":pulse:amp=" + (axis == 'x' ? "75" : "65") + ":start=5:duration=0.1";
+  const auto [axis, amp, k_ext, slack] = GetParam();
+  const std::string push = std::string("force:") + axis + ":pulse:amp=" + amp + ":start=5:duration=0.1";
   double recovery[2];
   for (int i = 0; i < 2; ++i) {
-    const WalkResult r = Compensated(i ? "lowlag" : "proposed", 9.0, push, /*k_ext=*/0.0);
+    const WalkResult r = Compensated(i ? "lowlag" : "proposed", 9.0, push, k_ext);
     ASSERT_FALSE(r.summary.fell) << r.summary.reason;
     recovery[i] = AnalyzePush(*r.loop.log, r.log_context(), axis, 5.0, 0.1, axis == 'x' ? 0.05 : 0.0).recovery_s;
   }
-  std::printf("%s, compensated (k_ext 0): recovered after %.3f s (proposed), %.3f s (lowlag)\n", push.c_str(), recovery[0], recovery[1]);
+  std::printf("%s, compensated (k_ext %g): recovered after %.3f s (proposed), %.3f s (lowlag)\n", push.c_str(), k_ext,
+              recovery[0], recovery[1]);
   ASSERT_GE(recovery[1], 0.0);
   EXPECT_LE(recovery[1], 1.8);
-  // No later than the proposed estimator's within 25 ms (a sixteenth of the 0.4 s gait cycle):
-  // measured 12 ms later forward and 2 ms later sideways.
-  EXPECT_LE(recovery[1], recovery[0] + 0.025);
+  EXPECT_LE(recovery[1], recovery[0] + slack);
 }
 
-INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush, ::testing::Values('x', 'y'));
+// k_ext = 0: within 25 ms of the proposed estimator's (a sixteenth of the 0.4 s gait cycle;
+// measured 10 ms later forward, 2 ms later sideways). k_ext = 1: no later.
+INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
+                         ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
+                                           PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0}));
 
 }  // namespace
 }  // namespace braver
