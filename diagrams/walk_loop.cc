@@ -215,7 +215,8 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   // when the controller reads the estimate too.
   OutputPort<ModelView> observer_model = controller.GetOutput<ModelView>("model");
   if (!o.estimated_state && !o.observers_on_controller_state) {
-    auto& rm = b.Add<RobotModelBlock>("observer_model", *loop.model, T);
+    // Its own copy of the model: the diagram outlives `loop.model` (the catalog keeps only the diagram).
+    auto& rm = b.Add<RobotModelBlock>("observer_model", loop.model->urdf(), T);
     b.Connect(base.state(), rm.state());
     observer_model = rm.model();
   }
