@@ -4,6 +4,8 @@ list(FILTER _srcs EXCLUDE REGEX "main\\.cc$")
 include(viewer/viewer.cmake)  # the replay page, embedded as build/apps/replay_template.cc
 add_library(braver_app_lib STATIC ${_srcs} ${REPLAY_TEMPLATE_CC})
 target_link_libraries(braver_app_lib PUBLIC braver_reports braver_diagrams braver_sweeps CLI11::CLI11)
+find_package(ZLIB REQUIRED)  # the replay page's packed log (ColumnPacker)
+target_link_libraries(braver_app_lib PRIVATE ZLIB::ZLIB)
 target_include_directories(braver_app_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/braver>)
 set_target_properties(braver_app_lib PROPERTIES EXPORT_NAME app_lib)

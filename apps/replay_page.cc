@@ -1,14 +1,12 @@
 #include "apps/replay_page.h"
 
-#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
-#include "apps/base64.h"
+#include "apps/column_packer.h"
 #include "apps/log_table.h"
 #include "apps/replay_template.h"
 #include "sweeps/point_outcome.h"  // JsonString
@@ -37,28 +35,19 @@ std::string ScriptJsonString(const std::string& s) {
   return o;
 }
 
-bool FitsFloat(double x) {
-  const double a = std::fabs(x);
-  return !std::isfinite(x) || a == 0.0 ||
-         (a <= std::numeric_limits<float>::max() && a >= std::numeric_limits<float>::min());
-}
-
-std::string ColumnJson(const std::string& name, const std::string& unit, const std::vector<double>& v, bool time) {
-  std::string head = "{\"name\":" + ScriptJsonString(name) + ",\"unit\":" + ScriptJsonString(unit);
-  bool constant = !v.empty() && std::isfinite(v[0]) && !time;
-  bool fits = true;
-  for (const double x : v) {
-    constant = constant && std::memcmp(&x, &v[0], sizeof x) == 0;
-    fits = fits && FitsFloat(x);
+std::string ColumnJson(const std::string& name, const std::string& unit, const std::vector<double>& v, bool time,
+                       ColumnPacker& packer) {
+  const std::string head = "{\"name\":" + ScriptJsonString(name) + ",\"unit\":" + ScriptJsonString(unit);
+  switch (packer.Add(v, time)) {
+    case ColumnPacker::Encoding::kConst: {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.17g", v[0]);
+      return head + ",\"enc\":\"const\",\"value\":" + buf + "}";
+    }
+    case ColumnPacker::Encoding::kFloat64: return head + ",\"enc\":\"f64\"}";
+    case ColumnPacker::Encoding::kFloat32: break;
   }
-  if (constant) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v[0]);
-    return head + ",\"enc\":\"const\",\"value\":" + buf + "}";
-  }
-  if (time || !fits) return head + ",\"enc\":\"f64\",\"data\":\"" + Base64(v.data(), v.size() * sizeof(double)) + "\"}";
-  std::vector<float> f(v.begin(), v.end());
-  return head + ",\"enc\":\"f32\",\"data\":\"" + Base64(f.data(), f.size() * sizeof(float)) + "\"}";
+  return head + ",\"enc\":\"f32\"}";
 }
 
 }  // namespace
@@ -77,9 +66,10 @@ void ReplayPage::AddRun(const std::string& folder, const std::string& name, cons
   std::string j = "{\"name\":" + ScriptJsonString(name) + ",\"folder\":" + ScriptJsonString(folder) + ",\"urdf\":" + ScriptJsonString(urdf) +
                   ",\"summary\":" + (has_summary ? ScriptJsonString(ReadText(summary_path, "the summary")) : "null") +
                   ",\"rows\":" + std::to_string(log.rows()) + ",\"columns\":[";
+  ColumnPacker packer;
   for (std::size_t c = 0; c < log.names().size(); ++c)
-    j += (c ? "," : "") + ColumnJson(log.names()[c], log.units()[c], log.columns()[c], c == 0);
-  runs_.push_back(j + "]}");
+    j += (c ? "," : "") + ColumnJson(log.names()[c], log.units()[c], log.columns()[c], c == 0, packer);
+  runs_.push_back(j + "],\"packed\":\"" + packer.Base64Deflated() + "\"}");
 }
 
 std::string ReplayPage::Html() const {

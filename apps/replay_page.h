@@ -5,11 +5,11 @@
 // the data the page shows:
 //   - the URDF text the run used (the 3D robot is built from it);
 //   - summary.json as text (shown as a table; optional);
-//   - every column of log.csv, all rows (the plots are never decimated): the time column t as
-//     float64, a column whose rows are all one finite value as that constant, a column a float32
-//     cannot hold (|x| > 3.4e38 or 0 < |x| < 1.2e-38) as float64, every other column as float32
-//     (relative rounding <= 6e-8); little-endian, base64. A 30 s walking log (15,000 rows) is
-//     about 7 MB.
+//   - every column of log.csv, all rows (the plots are never decimated), packed by ColumnPacker:
+//     the time column t as float64, a column whose rows are all one finite value as that
+//     constant, a column a float32 cannot hold as float64, every other column as float32
+//     (relative rounding <= 6e-8); the float columns delta-coded, byte-planed, deflated, base64
+//     ("packed"). A 30 s walking page (15,000 rows) is about 3 MB.
 // Errors (InputError): a folder without log.csv (names the file), a log that does not parse
 // (LogTable), an unreadable URDF.
 #include <string>

@@ -32,7 +32,7 @@ set_tests_properties(apps_sweep_command_test PROPERTIES TIMEOUT 300)
 # 2-7 times (~10 s each; 160 s for the replay page test on a loaded 2-core machine).
 find_package(PNG REQUIRED)
 target_link_libraries(apps_replay_page_test PRIVATE PNG::PNG)
-set_tests_properties(apps_replay_page_test apps_view_command_test PROPERTIES TIMEOUT 480)
+set_tests_properties(apps_replay_page_test apps_view_command_test apps_replay_page_interaction_test PROPERTIES TIMEOUT 480)
 
 if(BRAVER_BENCHMARKS)
   # tests/bench/bench_<name>.cc -> build/tests/bench/bench_<name>, run by `./braver bench <name>`.

@@ -36,19 +36,12 @@ inline std::string Slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// chromium --headless ... `args` `url`, at most `timeout_s` seconds.
-inline ChromiumRun RunChromium(const std::vector<std::string>& args, const std::string& url, double timeout_s = 90) {
+// Runs argv in its own process group with stdout and stderr captured, at most `timeout_s`
+// seconds: then SIGTERM to the group (a node driver closes its browser), SIGKILL 3 s later. The
+// group is killed in the end whatever happens (helpers that outlived the main process).
+inline ChromiumRun RunProcessGroup(std::vector<std::string> argv_s, double timeout_s, const std::string& dir) {
   ChromiumRun r;
-  char tmpl[] = "/tmp/braver-chromium-XXXXXX";
-  const char* tmp = mkdtemp(tmpl);
-  if (!tmp) return r;
-  const std::string dir = tmp, out_path = dir + "/stdout", err_path = dir + "/stderr";
-  std::vector<std::string> argv_s = {ChromiumPath(), "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
-                                     "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                                     "--disable-sync", "--disable-dev-shm-usage", "--hide-scrollbars",
-                                     "--user-data-dir=" + dir + "/profile", "--enable-logging=stderr", "--v=0"};
-  argv_s.insert(argv_s.end(), args.begin(), args.end());
-  argv_s.push_back(url);
+  const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -56,28 +49,70 @@ inline ChromiumRun RunChromium(const std::vector<std::string>& args, const std::
   if (pid == 0) {
     setpgid(0, 0);
     if (!freopen(out_path.c_str(), "w", stdout) || !freopen(err_path.c_str(), "w", stderr)) _exit(126);
-    execv(argv[0], argv.data());
+    execvp(argv[0], argv.data());
     _exit(127);
   }
   if (pid < 0) return r;
   setpgid(pid, pid);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   int status = 0;
+  bool termed = false;
   while (true) {
     const pid_t w = waitpid(pid, &status, WNOHANG);
     if (w == pid) break;
     if (std::chrono::steady_clock::now() > deadline) {
       r.timed_out = true;
+      if (!termed) {
+        termed = true;
+        kill(-pid, SIGTERM);
+        deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+        continue;
+      }
       kill(-pid, SIGKILL);
       waitpid(pid, &status, 0);
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  kill(-pid, SIGKILL);  // helpers (GPU, renderer, zygote) that outlived the browser
+  kill(-pid, SIGKILL);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = Slurp(out_path);
   r.err = Slurp(err_path);
+  return r;
+}
+
+// A fresh temporary folder for one browser run (removed by the caller).
+inline std::string TempRunDir() {
+  char tmpl[] = "/tmp/braver-chromium-XXXXXX";
+  const char* tmp = mkdtemp(tmpl);
+  return tmp ? tmp : "";
+}
+
+// chromium --headless ... `args` `url`, at most `timeout_s` seconds.
+inline ChromiumRun RunChromium(const std::vector<std::string>& args, const std::string& url, double timeout_s = 90) {
+  const std::string dir = TempRunDir();
+  if (dir.empty()) return ChromiumRun{};
+  std::vector<std::string> argv_s = {ChromiumPath(), "--headless", "--no-sandbox", "--enable-unsafe-swiftshader",
+                                     "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                                     "--disable-sync", "--disable-dev-shm-usage", "--hide-scrollbars",
+                                     "--user-data-dir=" + dir + "/profile", "--enable-logging=stderr", "--v=0"};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  argv_s.push_back(url);
+  ChromiumRun r = RunProcessGroup(argv_s, timeout_s, dir);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  return r;
+}
+
+// The page opened in real time by tests/apps/replay_page_driver.mjs (node, playwright-core) with
+// `hash` ("act=..."): its self-check JSON once the test steps ran, in `out`.
+inline ChromiumRun DriveReplayPage(const std::string& source_dir, const std::string& page, const std::string& hash,
+                                   double timeout_s = 120) {
+  const std::string dir = TempRunDir();
+  if (dir.empty()) return ChromiumRun{};
+  ChromiumRun r = RunProcessGroup({"node", source_dir + "/tests/apps/replay_page_driver.mjs", page, hash,
+                                   std::to_string(static_cast<int>(timeout_s - 10))},
+                                  timeout_s, dir);
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
   return r;

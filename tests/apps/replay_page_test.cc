@@ -74,7 +74,7 @@ class ReplayPageTest : public testing::Test {
   static void SetUpTestSuite() {
     fs::remove_all(Dir(""));
     ASSERT_EQ(RunBraver({"run", "walk", "--duration", "1.5", "--out", Dir("walk"), "--observers", "proposed,gm:10,gm:100",
-                         "--disturbance", "force:y:sine:amp=8:period=1"}),
+                         "--disturbance", "force:y:sine:amp=8:period=1", "--disturbance", "torque:x:sine:amp=2:period=1"}),
               0);
   }
 };
@@ -123,6 +123,28 @@ TEST_F(ReplayPageTest, PageAppliesTheLogAndTheUrdfInABrowser) {
     }
     for (const auto& j : UrdfMovingJoints(DataPath("plants/models/braver.urdf")))
       EXPECT_PRED2(near, k["joints"][j].as<double>(), col("q_" + j)[row]) << j;
+    // Every arrow draws its logged 3D vector (read back from the arrow's direction and length;
+    // float32 data, float32 rotation: 1e-5 of the largest component): the true and estimated
+    // ground reaction force per foot, the external force and torque of the truth and each observer.
+    const YAML::Node arrows = k["arrows"][0];
+    const auto same = [&](const YAML::Node& shown, const std::string& prefix) {
+      double scale = 0;
+      for (const char* a : {"x", "y", "z"}) scale = std::max(scale, std::fabs(col(prefix + a)[row]));
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(shown[i].as<double>(), col(prefix + "xyz"[i])[row], 1e-5 * scale) << prefix << "xyz"[i];
+    };
+    for (const char* side : {"left", "right"}) {
+      if (col(std::string("grf_") + side + "_z")[row] < 1) continue;  // a swing foot: no arrow
+      same(arrows["grf"][std::string("true GRF ") + side], std::string("grf_") + side + "_");
+      same(arrows["grf"][std::string("estimated GRF ") + side], std::string("grf_est_") + side + "_");
+    }
+    EXPECT_GT(arrows["grf"].size(), 1u);
+    for (const std::string name : {"true", "proposed", "gm10", "gm100"}) {
+      SCOPED_TRACE(name);
+      ASSERT_TRUE(arrows["torque"][name]) << "no torque arrow";
+      same(arrows["force"][name], "f_ext_" + name + "_");
+      same(arrows["torque"][name], "tau_ext_" + name + "_");
+    }
   }
 }
 
@@ -255,6 +277,15 @@ TEST_F(ReplayPageTest, TimelineMarksTheDisturbanceWindowAndTheFall) {
   EXPECT_THAT(marks, testing::Contains(testing::StartsWith("fall: disturbance 0.60-")));
   EXPECT_THAT(marks, testing::Contains(std::string(fall) + summary["reason"].as<std::string>()));
   EXPECT_THAT(ElementText(r.out, "falls"), testing::HasSubstr(summary["reason"].as<std::string>()));
+  // The mark on the track: at fall_time_s along the slider's span, titled with the reason.
+  const LogTable log = LogTable::Read(Dir("fall") + "/log.csv");
+  const std::vector<double>& t = log.columns()[0];
+  const std::string tag = "<div class=\"mark fall\" title=\"" + std::string(fall) + summary["reason"].as<std::string>() + "\"";
+  const auto at = r.out.find(tag);
+  ASSERT_NE(at, std::string::npos) << "no fall mark element";
+  const auto left = r.out.find("left: ", at);
+  ASSERT_NE(left, std::string::npos);
+  EXPECT_NEAR(std::stod(r.out.substr(left + 6)), 100 * (summary["fall_time_s"].as<double>() - t.front()) / (t.back() - t.front()), 1e-3);
 }
 
 // The drop scenario writes its page too; its log has no foot or estimate columns, and the page

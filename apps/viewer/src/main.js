@@ -1,6 +1,7 @@
 // The replay page: reads the embedded runs, builds the scene, the timeline, the plots and the
 // summary, and runs the self-check. One animation loop renders the scene when the time or the
 // camera changed.
+import { BUNDLE_START_MS } from './start_mark.js';
 import uplotCss from 'uplot/dist/uPlot.min.css';
 import { captureErrors, hashOptions, recordError, writeCheck } from './self_check.js';
 import { readRuns } from './run_data.js';
@@ -10,6 +11,7 @@ import { Timeline, disturbanceWindows } from './timeline.js';
 import { Plots } from './plots.js';
 import { renderSummary } from './summary_table.js';
 import { missingColumns, observerNames } from './column_sets.js';
+import { runActions } from './test_hook.js';
 import * as THREE from 'three';
 
 captureErrors();
@@ -22,18 +24,20 @@ function showProblems(lines, fatal) {
   el.innerHTML = lines.map((l) => `<div>${l.replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c])}</div>`).join('');
 }
 
-function main() {
+async function main() {
   const style = document.createElement('style');
   style.textContent = uplotCss;
   document.head.appendChild(style);
   const options = hashOptions();
-  const phases = {};
+  // Load phases (ms): the page read and parsed up to the bundle, the libraries' start-up, then
+  // each step of main() up to the first rendered frame.
+  const phases = { page_ms: BUNDLE_START_MS, libraries_ms: performance.now() - BUNDLE_START_MS };
   let mark = performance.now();
   const phase = (name) => { const now = performance.now(); phases[name] = now - mark; mark = now; };
   let runs;
   try {
-    runs = readRuns(document);
-    phase('decode_ms');
+    runs = await readRuns(document, phases);
+    mark = performance.now();
   } catch (e) {
     showProblems([`cannot read the run data: ${e.message}`], true);
     writeCheck({ ok: false, fatal: e.message });
@@ -90,7 +94,7 @@ function main() {
   for (const t of (options.check || '').split(',').filter((s) => s !== '').map(Number)) {
     timeline.seek(t);
     const s = scenes[0];
-    checks.push({ t, row: s.row, t_row: runs[0].t[s.row], ...s.robot.readBack(), external_arrows: scenes.map((x) => x.externalArrows()) });
+    checks.push({ t, row: s.row, t_row: runs[0].t[s.row], ...s.robot.readBack(), external_arrows: scenes.map((x) => x.externalArrows()), arrows: scenes.map((x) => x.arrowVectors()) });
   }
   timeline.seek(options.t !== undefined ? Number(options.t) : timeline.t0);
   if (options.play === '1') timeline.toggle();
@@ -129,10 +133,16 @@ function main() {
       ++frames;
     }
     if (result.load_ms === undefined) {
+      if (!plots.settled) { requestAnimationFrame(frame); return; }  // the panels in view are drawn first
       result.load_ms = performance.now();
+      result.plots = plots.describe();
       phases.first_render_ms = renderMs;
       writeCheck(result);
       if (benchSeconds > 0) timeline.toggle();  // 1 s of warm-up (shaders compile as arrows appear), then counted
+      if (options.act) {
+        runActions(options.act, timeline, plots)
+          .then((states) => { result.actions = states; result.plots = plots.describe(); writeCheck(result); });
+      }
     } else if (benchSeconds > 0 && benchStart === null && result.bench === undefined && now - result.load_ms >= 1000) {
       benchStart = now; frames = 0; renderMs = 0;
     } else if (benchStart !== null && now - benchStart >= benchSeconds * 1000) {
@@ -145,10 +155,8 @@ function main() {
   requestAnimationFrame(frame);
 }
 
-try {
-  main();
-} catch (e) {
+main().catch((e) => {
   recordError(`replay page: ${e.stack || e}`);
   showProblems([`the replay page failed: ${e.message}`], true);
   writeCheck({ ok: false, fatal: String(e.message) });
-}
+});

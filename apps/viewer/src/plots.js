@@ -1,10 +1,13 @@
 // The plots beside the scene (uPlot): one panel per quantity, every row of the log (never
 // decimated), x = t (s). A vertical cursor line follows the replay time; a click in a panel
 // seeks the replay to the clicked time; the column picker adds a panel for any other column.
-// With several runs, each series is "<run>: <column>".
+// With several runs, each series is "<run>: <column>". A panel's uPlot is created when the panel
+// first comes within 300 px of the side bar's view (IntersectionObserver), so the page loads
+// without drawing the panels below the fold (each is 15,000 points per series for a 30 s run).
 import uPlot from 'uplot';
 import { observerNames } from './column_sets.js';
 
+const PANEL_HEIGHT_PX = 190;  // a drawn panel: title, 150 px plot, legend
 const PALETTE = ['#d62728', '#1f77b4', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#e377c2', '#8c564b', '#bcbd22', '#7f7f7f'];
 
 // The standard panels for a run: [{title, unit, cols}]; a column the log lacks is left out.
@@ -30,8 +33,12 @@ export class Plots {
     this.runs = runs;
     this.onSeek = onSeek;
     this.panels = [];
-    const x = runs.length === 1 ? runs[0].t : null;
-    this.shared = x;
+    // settled: the observer's first report came (the panels then in view are drawn).
+    this.settled = typeof IntersectionObserver !== 'function';
+    this.observer = this.settled ? null : new IntersectionObserver((entries) => {
+      for (const e of entries) if (e.isIntersecting) this.draw(this.panels.find((p) => p.div === e.target));
+      this.settled = true;
+    }, { root: root.parentElement, rootMargin: '300px 0px' });
     for (const p of standardPanels(runs[0])) this.addPanel(p.title, p.unit, p.cols);
     const all = [...new Set(runs.flatMap((r) => [...r.columns.keys()]))].filter((c) => c !== 't').sort();
     picker.innerHTML = `<select id="column-picker"><option value="">add a plot of column...</option>${all.map((c) => `<option>${c}</option>`).join('')}</select>`;
@@ -59,12 +66,26 @@ export class Plots {
     return { series, data: uPlot.join(tables) };
   }
 
+  // A panel of `cols` (those the runs have); `first`: at the top, drawn at once (the picker's).
   addPanel(title, unit, cols, first = false) {
     const d = this.data(cols);
     if (!d) return null;
     const div = document.createElement('div');
     div.className = 'panel';
+    div.style.minHeight = `${PANEL_HEIGHT_PX}px`;
     if (first) this.root.prepend(div); else this.root.appendChild(div);
+    const panel = { title, unit, cols, d, plot: null, line: null, div };
+    if (first) this.panels.unshift(panel); else this.panels.push(panel);
+    if (first || !this.observer) this.draw(panel);
+    else this.observer.observe(div);
+    return panel;
+  }
+
+  // Creates the panel's uPlot (once).
+  draw(panel) {
+    if (!panel || panel.plot) return;
+    if (this.observer) this.observer.unobserve(panel.div);
+    const { title, unit, d, div } = panel;
     const width = Math.max(320, this.root.clientWidth - 8);
     const opts = {
       title: `${title} [${unit}]`, width, height: 150,
@@ -79,19 +100,27 @@ export class Plots {
     line.className = 'replay-cursor';
     plot.over.appendChild(line);
     plot.over.addEventListener('click', (e) => this.onSeek(plot.posToVal(e.offsetX, 'x')));
-    const panel = { title, cols, plot, line, div };
-    this.panels.push(panel);
-    if (this.t !== undefined) this.setTime(this.t);
-    return panel;
+    panel.plot = plot;
+    panel.line = line;
+    panel.d = null;
+    if (this.t !== undefined) this.placeCursor(panel);
+  }
+
+  placeCursor(p) {
+    const x = p.plot.valToPos(this.t, 'x');
+    if (x !== p.x) { p.x = x; p.line.style.transform = `translateX(${x}px)`; }
   }
 
   setTime(t) {
     this.t = t;
-    for (const p of this.panels) p.line.style.left = `${p.plot.valToPos(t, 'x')}px`;
+    for (const p of this.panels) if (p.plot) this.placeCursor(p);
   }
 
-  // [{title, series, points}] for the self-check.
+  // [{title, series, points, drawn}] for the self-check (drawn: its uPlot exists).
   describe() {
-    return this.panels.map((p) => ({ title: p.title, series: p.plot.series.length - 1, points: p.plot.data[0].length }));
+    return this.panels.map((p) => ({
+      title: p.title, series: p.plot ? p.plot.series.length - 1 : p.d.series.length,
+      points: p.plot ? p.plot.data[0].length : p.d.data[0].length, drawn: !!p.plot,
+    }));
   }
 }

@@ -14,6 +14,7 @@ export class PropsView {
     this.run = run;
     this.offsetY = offsetY;
     this.cart = null; this.box = null;
+    this.end = new THREE.Vector3(); this.tie = new THREE.Vector3();  // scratch (update allocates nothing)
     if (run.has('cart_x') && run.has('cart_y') && run.has('cart_z')) {
       this.cart = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.2, 0.15), new THREE.MeshStandardMaterial({ color: 0x7a5a3a }));
       this.cart.castShadow = true;
@@ -31,16 +32,20 @@ export class PropsView {
 
   update(row, torso) {
     if (this.cart) {
-      const end = new THREE.Vector3(this.run.value('cart_x', row), this.run.value('cart_y', row) + this.offsetY, this.run.value('cart_z', row));
+      const end = this.end.set(this.run.value('cart_x', row), this.run.value('cart_y', row) + this.offsetY, this.run.value('cart_z', row));
       this.cart.position.set(end.x - 0.15, end.y, 0.075);
-      const tie = ROPE_TIE_TORSO.clone().applyMatrix4(torso.matrixWorld);
-      this.rope.geometry.setFromPoints([tie, end]);
+      const tie = this.tie.copy(ROPE_TIE_TORSO).applyMatrix4(torso.matrixWorld);
+      const a = this.rope.geometry.attributes.position;
+      a.setXYZ(0, tie.x, tie.y, tie.z);
+      a.setXYZ(1, end.x, end.y, end.z);
+      a.needsUpdate = true;
+      this.rope.geometry.computeBoundingSphere();
       const taut = (this.run.value('rope_tension', row) || 0) > 0;
       this.rope.material.color.setHex(taut ? 0xd0302a : 0x444444);
     }
     if (this.box) {
       this.box.visible = this.run.value('box_attached', row) > 0.5;
-      this.box.position.copy(BOX_CENTRE_TORSO.clone().applyMatrix4(torso.matrixWorld));
+      this.box.position.copy(BOX_CENTRE_TORSO).applyMatrix4(torso.matrixWorld);
       this.box.quaternion.copy(torso.quaternion);
     }
   }

@@ -56,16 +56,14 @@ export class RobotView {
     if (x !== undefined && y !== undefined && z !== undefined) this.robot.position.set(x, y + this.offsetY, z);
     const r = run.value('roll', row), p = run.value('pitch', row), w = run.value('yaw', row);
     if (r !== undefined && p !== undefined && w !== undefined) this.robot.rotation.set(r, p, w, 'ZYX');
-    for (const j of this.joints) {
-      const q = run.value('q_' + j.name, row);
-      if (q !== undefined) j.setJointValue(q);
-    }
+    if (this.jointRun !== run) { this.jointRun = run; this.jointCols = this.joints.map((j) => run.col('q_' + j.name)); }
+    for (let i = 0; i < this.joints.length; ++i) if (this.jointCols[i]) this.joints[i].setJointValue(this.jointCols[i][row]);
     this.robot.updateMatrixWorld(true);
   }
 
-  // World position of the torso CoM (m), where the logged external wrench is drawn.
-  torsoComWorld() {
-    return this.torsoCom.clone().applyMatrix4(this.robot.matrixWorld);
+  // World position of the torso CoM (m), where the logged external wrench is drawn, into target.
+  torsoComWorld(target = new THREE.Vector3()) {
+    return target.copy(this.torsoCom).applyMatrix4(this.robot.matrixWorld);
   }
 
   // What the scene shows, read back from the three.js objects (for the self-check): the torso

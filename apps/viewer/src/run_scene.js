@@ -1,8 +1,11 @@
 // One run's 3D content: the robot, its CoM (sphere: com_x|y|z, the robot's true CoM, or the torso
 // link's CoM from the URDF when the log has no com_*) and the desired CoM com_des_x|y|z (ring), footholds, props, the true ground reaction force per foot grf_<side>_x|y|z and the
-// estimator's grf_est_<side>_x|y|z (N, world, from the foot foot_<side>_x|y|z), and the external
-// force at that CoM: the truth f_ext_true_x|y|z and each logged observer's f_ext_<name>_x|y|z
-// (N, world), side by side (4 cm apart across the true force).
+// estimator's grf_est_<side>_x|y|z (N, world, 3D vectors from the foot foot_<side>_x|y|z), the
+// external force at that CoM: the truth f_ext_true_x|y|z and each logged observer's
+// f_ext_<name>_x|y|z (N, world), side by side (4 cm apart across the true force), and the external
+// torque, the truth tau_ext_true_x|y|z and each observer's tau_ext_<name>_x|y|z (N m, world, axis
+// by the right-hand rule; double-headed arrows) from TORQUE_ANCHOR_M above the CoM, in the
+// colour of the same observer's force. update() allocates nothing (it runs every frame).
 import * as THREE from 'three';
 import { RobotView } from './robot_view.js';
 import { ForceArrow } from './force_arrows.js';
@@ -12,6 +15,8 @@ import { observerNames } from './column_sets.js';
 
 export const GRF_M_PER_N = 0.003;       // 85 N (the robot's weight) -> 0.25 m
 export const EXT_M_PER_N = 0.03;        // 10 N -> 0.3 m
+export const TORQUE_M_PER_NM = 0.1;     // 2 N m -> 0.2 m
+export const TORQUE_ANCHOR_M = 0.25;    // torque arrows start this far above the CoM (world z)
 const OBSERVER_COLORS = [0x1f77b4, 0x2ca02c, 0x9467bd, 0x17becf, 0xe377c2, 0x8c564b, 0xbcbd22];
 export const TRUTH_COLOR = 0xd62728;
 
@@ -57,14 +62,39 @@ export class RunScene {
         this.grf.push({ side, cols: `grf_est_${side}_`, arrow: new ForceArrow(scene, 0x5a5a5a, GRF_M_PER_N, `estimated GRF ${side}`) });
     }
     this.external = [];
-    if (run.has('f_ext_true_x')) this.external.push({ name: 'true', arrow: new ForceArrow(scene, TRUTH_COLOR, EXT_M_PER_N, 'true external force', true) });
-    observerNames(run).forEach((name, i) => {
-      this.external.push({ name, arrow: new ForceArrow(scene, OBSERVER_COLORS[i % OBSERVER_COLORS.length], EXT_M_PER_N, `${name} estimate`, true) });
-    });
+    this.torques = [];
+    const sources = [...(run.has('f_ext_true_x') ? [{ name: 'true', color: TRUTH_COLOR, label: 'true external' }] : []),
+      ...observerNames(run).map((name, i) => ({ name, color: OBSERVER_COLORS[i % OBSERVER_COLORS.length], label: `${name} estimate:` }))];
+    for (const src of sources) {
+      this.external.push({ name: src.name, cols: this.columns(`f_ext_${src.name}_`), arrow: new ForceArrow(scene, src.color, EXT_M_PER_N, `${src.label} force`, true) });
+      if (run.has(`tau_ext_${src.name}_x`))
+        this.torques.push({ name: src.name, cols: this.columns(`tau_ext_${src.name}_`), arrow: new ForceArrow(scene, src.color, TORQUE_M_PER_NM, `${src.label} torque`, true, true) });
+    }
+    for (const g of this.grf) { g.cols = this.columns(g.cols); g.foot = this.columns(`foot_${g.side}_`); }
+    this.comCols = this.columns('com_');
+    this.comDesCols = this.columns('com_des_');
+    this.torqueAnchor = new THREE.Mesh(new THREE.SphereGeometry(0.008, 8, 6), new THREE.MeshBasicMaterial({ color: 0x555555 }));
+    this.torqueAnchor.visible = false;
+    scene.add(this.torqueAnchor);
+    // Scratch values reused by update().
+    this.com = new THREE.Vector3();
+    this.origin = new THREE.Vector3();
+    this.across = new THREE.Vector3();
+    this.values = [0, 0, 0];
   }
 
-  vec(prefix, row) {
-    return ['x', 'y', 'z'].map((a) => this.run.value(prefix + a, row));
+  // The x, y, z columns of a prefix (Float32Array or Float64Array each), or null if one is missing.
+  columns(prefix) {
+    const c = ['x', 'y', 'z'].map((a) => this.run.col(prefix + a));
+    return c.every((x) => x) ? c : null;
+  }
+
+  // Row `row` of three columns into the scratch array (null when the columns are missing).
+  vec(cols, row) {
+    if (!cols) return null;
+    const v = this.values;
+    v[0] = cols[0][row]; v[1] = cols[1][row]; v[2] = cols[2][row];
+    return v;
   }
 
   update(t) {
@@ -72,30 +102,32 @@ export class RunScene {
     const row = run.rowAt(t);
     this.row = row;
     this.robot.apply(run, row);
-    const c = this.vec('com_', row);
-    const com = c.every((v) => v !== undefined) ? new THREE.Vector3(c[0], c[1] + this.offsetY, c[2]) : this.robot.torsoComWorld();
+    const c = this.vec(this.comCols, row);
+    const com = c ? this.com.set(c[0], c[1] + this.offsetY, c[2]) : this.robot.torsoComWorld(this.com);
     this.comMark.position.copy(com);
-    if (this.comDes.visible) {
-      const d = this.vec('com_des_', row);
+    if (this.comDes.visible && this.comDesCols) {
+      const d = this.vec(this.comDesCols, row);
       this.comDes.position.set(d[0], d[1] + this.offsetY, d[2]);
     }
-    if (this.label) this.label.position.set(this.robot.robot.position.x, this.robot.robot.position.y, this.robot.robot.position.z + 0.22);
+    const torso = this.robot.robot.position;
+    if (this.label) this.label.position.set(torso.x, torso.y, torso.z + 0.22);
     this.footholds.update(t);
     this.props.update(row, this.robot.robot);
     for (const g of this.grf) {
-      const p = this.vec(`foot_${g.side}_`, row);
-      const origin = p.every((x) => x !== undefined) ? new THREE.Vector3(p[0], p[1] + this.offsetY, p[2]) : null;
-      g.arrow.set(origin, origin ? this.vec(g.cols, row) : undefined);
+      const p = this.vec(g.foot, row);
+      const origin = p ? this.origin.set(p[0], p[1] + this.offsetY, p[2]) : null;
+      g.arrow.set(origin, this.vec(g.cols, row));
     }
     // Side by side: 4 cm apart across the true force (horizontal, perpendicular to it; world x
     // when the truth is under 1 N horizontally), so equal estimates do not hide each other.
-    const ft = this.vec('f_ext_true_', row);
-    const across = ft.every((v) => v !== undefined) && Math.hypot(ft[0], ft[1]) > 1
-      ? new THREE.Vector3(-ft[1], ft[0], 0).normalize() : new THREE.Vector3(1, 0, 0);
-    this.external.forEach((e, i) => {
-      const origin = com.clone().addScaledVector(across, 0.04 * i);
-      e.arrow.set(origin, this.vec(`f_ext_${e.name}_`, row));
-    });
+    const ft = this.vec(this.external.length && this.external[0].name === 'true' ? this.external[0].cols : null, row);
+    const across = ft && Math.hypot(ft[0], ft[1]) > 1 ? this.across.set(-ft[1], ft[0], 0).normalize() : this.across.set(1, 0, 0);
+    for (let i = 0; i < this.external.length; ++i)
+      this.external[i].arrow.set(this.origin.copy(com).addScaledVector(across, 0.04 * i), this.vec(this.external[i].cols, row));
+    this.torqueAnchor.visible = this.torques.length > 0;
+    this.torqueAnchor.position.set(com.x, com.y, com.z + TORQUE_ANCHOR_M);
+    for (let i = 0; i < this.torques.length; ++i)
+      this.torques[i].arrow.set(this.origin.copy(this.torqueAnchor.position).addScaledVector(across, 0.04 * i), this.vec(this.torques[i].cols, row));
     return row;
   }
 
@@ -103,6 +135,7 @@ export class RunScene {
 
   legend() {
     return this.external.map((e) => ({ label: e.arrow.label, color: cssColor(e.arrow.color) }))
+      .concat(this.torques.map((e) => ({ label: `${e.arrow.label} (double head, ${TORQUE_ANCHOR_M} m above the CoM)`, color: cssColor(e.arrow.color) })))
       .concat([{ label: 'true GRF', color: cssColor(0xe08a00) }, { label: 'estimated GRF', color: cssColor(0x5a5a5a) },
         { label: this.run.has('com_x') ? 'CoM' : 'torso CoM', color: '#111111' }, { label: 'desired CoM', color: '#00a0a0' }]);
   }
@@ -110,5 +143,13 @@ export class RunScene {
   // The external-force arrows now on screen: [{name, newtons}] (for the self-check).
   externalArrows() {
     return this.external.filter((e) => e.arrow.helper.visible).map((e) => ({ name: e.name, newtons: e.arrow.magnitude }));
+  }
+
+  // Every arrow now on screen with the vector it draws, read back from the scene (for the
+  // self-check): {force: {name: [x, y, z] N}, torque: {name: [x, y, z] N m}, grf: {label: [x, y, z] N}}.
+  arrowVectors() {
+    const shown = (list, key) => Object.fromEntries(list.filter((e) => e.arrow.helper.visible).map((e) => [e[key], e.arrow.shown()]));
+    return { force: shown(this.external, 'name'), torque: shown(this.torques, 'name'),
+      grf: shown(this.grf.map((g) => ({ label: g.arrow.label, arrow: g.arrow })), 'label') };
   }
 }

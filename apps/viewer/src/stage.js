@@ -77,6 +77,7 @@ export class Stage {
     this.controls.target.set(0, 0, 0.35);
     this.controls.update();
     this.follow = new THREE.Vector3(0, 0, 0.35);
+    this.step = new THREE.Vector3();  // scratch of followTarget
     this.resize();
     window.addEventListener('resize', () => this.resize());
   }
@@ -100,7 +101,7 @@ export class Stage {
   // Moves the camera and its orbit target by the target's displacement, so the torso stays in
   // view at the distance and angle the user chose; the sun's shadow box follows as well.
   followTarget(p) {
-    const d = new THREE.Vector3().subVectors(p, this.follow);
+    const d = this.step.subVectors(p, this.follow);
     this.follow.copy(p);
     this.camera.position.add(d);
     this.controls.target.add(d);
