@@ -8,12 +8,19 @@
 //   BM_EngineRatios: both of the above on both engines, one after the other in one iteration;
 //     counters plant_mujoco_over_simbody and loop_mujoco_over_simbody (ratios of realtime
 //     factors; the machine's load changes the absolute figures more than the ratios).
+// Each realtime factor is also given per CPU second of the thread (`*_cpu`: simulated s per s
+// of the thread's CPU time), which a loaded machine leaves nearly unchanged: on an idle machine
+// the wall and CPU figures agree, on a shared one only the CPU figures are comparable.
 // Run: ./braver bench engines
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <chrono>
 
+#include "diagrams/walk_loop.h"
 #include "diagrams/walk_run.h"
+#include "systems/framework/simulator.h"
 #include "plants/plant_simulation.h"
 
 namespace braver {
@@ -22,8 +29,30 @@ namespace {
 constexpr double kTick = 0.002;
 using Clock = std::chrono::steady_clock;
 
-// Realtime factor of the plant alone standing on the gantry for `seconds` (after 0.5 s settling).
-double PlantRealtimeFactor(PlantEngine engine, double seconds) {
+// Seconds of CPU time of the calling thread.
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Simulated seconds per wall second and per CPU second of one run (0: not the scenario).
+struct Factors {
+  double wall = 0.0, cpu = 0.0;
+};
+
+template <class Run>
+Factors Measure(double simulated_s, Run run) {
+  const Clock::time_point t0 = Clock::now();
+  const double c0 = ThreadCpuSeconds();
+  if (!run()) return {};
+  const double cpu = ThreadCpuSeconds() - c0;
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  return {simulated_s / wall, simulated_s / cpu};
+}
+
+// The plant alone standing on the gantry for `seconds` (after 0.5 s settling).
+Factors PlantRealtimeFactor(PlantEngine engine, double seconds) {
   PlantConfig config;
   config.engine = engine;
   config.gantry = Gantry::kVerticalOnly;
@@ -39,45 +68,51 @@ double PlantRealtimeFactor(PlantEngine engine, double seconds) {
   };
   while (plant->time() < 0.5) tick();
   const int returns = static_cast<int>(seconds / kTick);
-  const Clock::time_point t0 = Clock::now();
-  for (int k = 0; k < returns; ++k) tick();
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (!(plant->state().in_contact[0] && plant->state().in_contact[1])) return 0.0;  // not the scenario
-  return returns * kTick / wall;
+  return Measure(returns * kTick, [&] {
+    for (int k = 0; k < returns; ++k) tick();
+    return plant->state().in_contact[0] && plant->state().in_contact[1];
+  });
 }
 
-double LoopRealtimeFactor(PlantEngine engine) {
+// The walking loop of `braver run walk` (built first, then stepped 5 s, as RunWalk does).
+Factors LoopRealtimeFactor(PlantEngine engine) {
   WalkOptions o;
   o.plant.engine = engine;
   o.duration_s = 5.0;
-  const WalkResult r = RunWalk(o);
-  return r.summary.fell ? 0.0 : r.summary.realtime_factor;
+  const WalkLoop loop = BuildWalkLoop(o);
+  Simulator sim(*loop.diagram);
+  AddFallDetector(sim, *loop.plant);
+  return Measure(o.duration_s, [&] { return !sim.AdvanceTo(o.duration_s).stopped; });
 }
 
 void BM_PlantAlone(benchmark::State& state, PlantEngine engine) {
-  double rtf = 0.0;
-  for (auto _ : state) rtf = PlantRealtimeFactor(engine, 1.0);
-  state.counters["realtime_factor"] = rtf;
+  Factors f;
+  for (auto _ : state) f = PlantRealtimeFactor(engine, 1.0);
+  state.counters["realtime_factor"] = f.wall;
+  state.counters["realtime_factor_cpu"] = f.cpu;
 }
 
 void BM_ClosedLoop(benchmark::State& state, PlantEngine engine) {
-  double rtf = 0.0;
-  for (auto _ : state) rtf = LoopRealtimeFactor(engine);
-  state.counters["realtime_factor"] = rtf;
+  Factors f;
+  for (auto _ : state) f = LoopRealtimeFactor(engine);
+  state.counters["realtime_factor"] = f.wall;
+  state.counters["realtime_factor_cpu"] = f.cpu;
 }
 
 void BM_EngineRatios(benchmark::State& state) {
   for (auto _ : state) {
-    const double ps = PlantRealtimeFactor(PlantEngine::kSimbody, 2.0);
-    const double pm = PlantRealtimeFactor(PlantEngine::kMujoco, 2.0);
-    const double ls = LoopRealtimeFactor(PlantEngine::kSimbody);
-    const double lm = LoopRealtimeFactor(PlantEngine::kMujoco);
-    state.counters["plant_simbody"] = ps;
-    state.counters["plant_mujoco"] = pm;
-    state.counters["plant_mujoco_over_simbody"] = pm / ps;
-    state.counters["loop_simbody"] = ls;
-    state.counters["loop_mujoco"] = lm;
-    state.counters["loop_mujoco_over_simbody"] = lm / ls;
+    const Factors ps = PlantRealtimeFactor(PlantEngine::kSimbody, 2.0);
+    const Factors pm = PlantRealtimeFactor(PlantEngine::kMujoco, 2.0);
+    const Factors ls = LoopRealtimeFactor(PlantEngine::kSimbody);
+    const Factors lm = LoopRealtimeFactor(PlantEngine::kMujoco);
+    state.counters["plant_simbody"] = ps.wall;
+    state.counters["plant_mujoco"] = pm.wall;
+    state.counters["plant_mujoco_over_simbody"] = pm.wall / ps.wall;
+    state.counters["plant_mujoco_over_simbody_cpu"] = pm.cpu / ps.cpu;
+    state.counters["loop_simbody"] = ls.wall;
+    state.counters["loop_mujoco"] = lm.wall;
+    state.counters["loop_mujoco_over_simbody"] = lm.wall / ls.wall;
+    state.counters["loop_mujoco_over_simbody_cpu"] = lm.cpu / ls.cpu;
   }
 }
 
