@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
 #include "systems/framework/simulator.h"
@@ -45,11 +47,31 @@ TEST(WalkLoop, WalksAtThirtyCentimetresPerSecond) {
   EXPECT_NEAR(r.summary.mean_speed_x, 0.3, 0.05);
 }
 
-TEST(WalkLoop, ConstantLateralForceOfTenNewtons) {
-  WalkOptions o = Options(0.05, test::TestDuration(20.0, 8.0));
-  o.disturbances = DisturbanceSpec::ParseAll({"force:y:step:amp=10"});
-  const WalkResult r = RunWalk(o);
-  EXPECT_FALSE(r.summary.fell) << r.summary.reason;
+// A constant 10 N sideways (world +y) without compensation: the walk is pushed sideways (its
+// lateral drift is what compensation removes, tests/diagrams/estimation_loop_test.cc) but keeps
+// tracking the commanded forward speed, level and at its height. The step starts at two
+// instants half a gait cycle apart (a different stance foot takes it); measured over 20 s and
+// 10 s (0.047-0.048 m/s forward, |roll| <= 0.036 rad, |pitch| <= 0.014 rad, height within
+// 6.1 mm, yaw 0.011 rad, lateral drift 1.7-2.5 m towards +y), the bounds leave about twice that.
+TEST(WalkLoop, ConstantLateralForceOfTenNewtonsKeepsTheForwardSpeedAndTheAttitude) {
+  for (const char* start : {"0", "0.2"}) {
+    WalkOptions o = Options(0.05, test::TestDuration(20.0, 10.0));
+    o.disturbances = DisturbanceSpec::ParseAll({std::string("force:y:step:amp=10:start=") + start});
+    const WalkResult r = RunWalk(o);
+    const WalkSummary& s = r.summary;
+    std::printf("10 N lateral from %s s: mean speed %.4f m/s, lateral drift %.3f m, max |roll| %.4f, |pitch| %.4f rad, height %.4f..%.4f m (initial %.4f), yaw drift %.4f rad\n",
+                start, s.mean_speed_x, s.lateral_drift_m, s.max_abs_roll, s.max_abs_pitch, s.height_min, s.height_max,
+                s.height_initial, s.yaw_drift_rad);
+    ASSERT_FALSE(s.fell) << s.reason;
+    EXPECT_NEAR(s.mean_speed_x, 0.05, 0.008) << start;
+    EXPECT_LE(s.max_abs_roll, 0.07) << start;
+    EXPECT_LE(s.max_abs_pitch, 0.03) << start;
+    EXPECT_LE(s.height_initial - s.height_min, 0.012) << start;
+    EXPECT_LE(s.height_max - s.height_initial, 0.012) << start;
+    EXPECT_LE(s.yaw_drift_rad, 0.03) << start;
+    EXPECT_GE(s.lateral_drift_m, 0.5) << start;  // the force does reach the walk
+    EXPECT_EQ(s.qp_failures, 0) << start;
+  }
 }
 
 // A forward push of 75 N for 0.1 s (0.87 m/s of impulse on 8.6 kg): the paper's hardware
