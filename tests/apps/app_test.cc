@@ -10,6 +10,7 @@
 
 #include "systems/framework/data_path.h"
 #include "tests/apps/run_braver.h"
+#include "tests/summary_json.h"
 
 namespace braver {
 namespace {
@@ -162,17 +163,24 @@ std::string Slurp(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
 
-// The same command twice writes byte-identical tables and logs: the load experiments (three
-// walks each) and the observer comparison (seeded gyro noise per run).
+// The same command twice writes byte-identical tables, logs and summaries (summary.json but its
+// two wall-clock lines): a walk with gyro and accelerometer noise (seeded), observers side by
+// side and compensation on the estimated state, the load experiments (four walks each) and the
+// observer comparison (seeded gyro noise per run).
 TEST(App, TheSameCommandTwiceWritesIdenticalFiles) {
   struct Case {
     std::vector<std::string> args;
     std::vector<std::string> files;
   };
   const std::vector<Case> cases = {
-      {{"run", "drag", "--duration", "1.5", "--from", "0.5"}, {"table.md", "off/log.csv", "gm10/log.csv", "proposed/log.csv"}},
+      {{"run", "walk", "--duration", "1.5", "--speed", "0.1", "--gyro-noise", "0.5", "--seed", "3", "--observers",
+        "proposed,lowlag,gm:10", "--estimator", "lowlag", "--compensation", "on", "--state", "estimated", "--disturbance",
+        "force:y:sine:amp=5:period=1"},
+       {"log.csv", "summary.json"}},
+      {{"run", "drag", "--duration", "1.5", "--from", "0.5"},
+       {"table.md", "off/log.csv", "gm10/log.csv", "proposed/log.csv", "lowlag/log.csv", "off/summary.json", "proposed/summary.json"}},
       {{"run", "box", "--duration", "1.5", "--from", "0.5", "--load", "box:mass=2:start=0.5:duration=0.5"},
-       {"table.md", "off/log.csv", "proposed/log.csv"}},
+       {"table.md", "off/log.csv", "proposed/log.csv", "off/summary.json", "proposed/summary.json"}},
       {{"run", "observers", "--runs", "2", "--duration", "1.5", "--from", "0.5", "--gyro-noise", "0.5", "--observers", "proposed,gm:10"},
        {"table.csv", "table.md"}},
   };
@@ -187,8 +195,13 @@ TEST(App, TheSameCommandTwiceWritesIdenticalFiles) {
       testing::internal::GetCapturedStdout();
     }
     for (const auto& f : c.files) {
-      const std::string a = Slurp(out[0] + "/" + f), b = Slurp(out[1] + "/" + f);
+      std::string a = Slurp(out[0] + "/" + f), b = Slurp(out[1] + "/" + f);
       EXPECT_GT(a.size(), 50u) << c.args[1] << " " << f;
+      if (f.ends_with("summary.json")) {
+        EXPECT_NE(a.find("\"wall_time_s\""), std::string::npos) << f;
+        a = test::WithoutWallClock(a);
+        b = test::WithoutWallClock(b);
+      }
       EXPECT_TRUE(a == b) << c.args[1] << ": " << f << " differs between two identical runs";
     }
   }

@@ -15,6 +15,7 @@
 
 #include "tests/apps/sweep_test_util.h"
 #include "sweeps/point_outcome.h"
+#include "tests/summary_json.h"
 
 namespace braver {
 namespace {
@@ -63,6 +64,13 @@ TEST(SweepCommand, EachPointGivesTheSummaryOfRunningItAlone) {
       EXPECT_EQ(v, value) << "point " << row.at("point") << ": " << k;
       ++compared;
     }
+    // The point's own files, written by a `--jobs 2` pool, are the run alone's: log.csv byte for
+    // byte, summary.json but its two wall-clock lines.
+    const std::string in_sweep = LocalSweep() + "/" + row.at("run_dir");
+    const std::string log = ReadFile(in_sweep + "/log.csv");
+    EXPECT_GT(log.size(), 10000u) << in_sweep;  // 500 rows of about 100 columns
+    EXPECT_TRUE(log == ReadFile(out + "/log.csv")) << "point " << row.at("point") << ": log.csv differs from the run alone";
+    EXPECT_EQ(test::WithoutWallClock(ReadFile(in_sweep + "/summary.json")), test::WithoutWallClock(json)) << "point " << row.at("point");
     // Every summary field but the two wall-clock ones.
     int fields = 0;
     for (size_t at = json.find("\": "); at != std::string::npos; at = json.find("\": ", at + 1)) ++fields;

@@ -10,6 +10,7 @@
 
 #include "plants/disturbance_spec.h"
 #include "tests/block_test_util.h"
+#include "tests/summary_json.h"
 
 namespace braver {
 namespace {
@@ -21,15 +22,6 @@ struct Outputs {
 std::string Slurp(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-}
-
-// summary.json without its two wall-clock fields (wall_time_s, realtime_factor).
-std::string WithoutWallClock(const std::string& json) {
-  std::istringstream in(json);
-  std::string line, out;
-  while (std::getline(in, line))
-    if (line.find("\"wall_time_s\"") == std::string::npos && line.find("\"realtime_factor\"") == std::string::npos) out += line + "\n";
-  return out;
 }
 
 Outputs RunSeeded(unsigned long seed, const std::string& name) {
@@ -53,7 +45,7 @@ TEST(WalkRun, TheSameSeedGivesByteIdenticalLogsAndSummaries) {
   const Outputs a = RunSeeded(7, "a"), b = RunSeeded(7, "b"), c = RunSeeded(8, "c");
   ASSERT_GT(a.csv.size(), 100000u);  // 1000 rows of about 100 columns
   EXPECT_TRUE(a.csv == b.csv) << "log.csv differs between two runs with seed 7";
-  EXPECT_EQ(WithoutWallClock(a.summary), WithoutWallClock(b.summary));
+  EXPECT_EQ(test::WithoutWallClock(a.summary), test::WithoutWallClock(b.summary));
   EXPECT_NE(a.csv, c.csv) << "the seed does not reach the noise";
   EXPECT_NE(a.summary.find("\"fell\": false"), std::string::npos) << a.summary;
 }
