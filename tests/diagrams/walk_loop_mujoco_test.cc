@@ -152,7 +152,7 @@ TEST(WalkLoopMujoco, ProposedHasTheLowestMseUnderGyroNoise) {
 // `run drag` on MuJoCo: every variant walks, the compensating ones drag the cart with its
 // friction through the rope's slope (6.40 N, see compensation_comparison_test.cc), and either
 // compensation pitches the torso less than none (the paper's claim). The proposed estimate is
-// the truth through its own 0.4 s moving average (eq. 18) to 0.3 N in x (0.05 N measured); its
+// the truth through its own 0.4 s moving average (eq. 18) to 0.3 N in x (0.058 N measured); its
 // RMSE against the instantaneous truth is the stride-rate oscillation of the rope's pull that
 // MuJoCo's closed loop sustains (the 7 kg cart's rope rings at 2.69 Hz, next to the 2.5 Hz stride
 // frequency, which the one-cycle average cannot see), measured, not asserted, and so is the order
