@@ -38,6 +38,10 @@ GaitNoiseCanceller::GaitNoiseCanceller(std::string name, const GaitNoiseCancelle
   max_window_ = windows_.maxCoeff();
   if (!(c.learning_rate > 0.0 && c.learning_rate <= 1.0))
     ThrowParameterError(*this, "learning_rate", "be in (0, 1]", FormatValue(c.learning_rate));
+  CheckFinite(*this, "clip", c.clip, "");
+  CheckNonNegative(*this, "clip", c.clip, "");
+  CheckFinite(*this, "clip_floor", c.clip_floor, "");
+  CheckPositive(*this, "clip_floor", c.clip_floor, "");
   DeclarePeriod(c.period_s);
   u_ = DeclareInput<Vec>("u");
   gait_ = DeclareInput<GaitState>("gait");
@@ -64,6 +68,7 @@ void GaitNoiseCanceller::Initialize(Context& ctx) const {
   m.input_sum.setZero();
   m.smoothed_sum.setZero();
   m.table_sum.setZero();
+  m.scale.setZero();
   m.input_head = m.input_count = m.smoothed_head = m.smoothed_count = m.bins_learnt = 0;
   m.unwalked = span_;
 }
@@ -142,9 +147,20 @@ void GaitNoiseCanceller::Update(Context& ctx) const {
   const int at = Wrap(m.smoothed_head - 1 - lag_, span_);  // s_{k-c}
   const int b = m.bins[at];
   const Vec r = m.smoothed[at] - m.smoothed_sum / span_;
-  if (m.updates[b]++ == 0) ++m.bins_learnt;
+  const bool first = m.updates[b]++ == 0;
+  if (first) ++m.bins_learnt;
   const double mu = std::max(1.0 / m.updates[b], config_.learning_rate);
-  const Vec delta = mu * (r - m.table[b]);
+  // Clip the innovation once the bin is past its plain-mean cycles; track its scale.
+  Vec e = r - m.table[b];
+  const bool steady = 1.0 / m.updates[b] <= config_.learning_rate;  // mu = the learning rate
+  if (steady && config_.clip > 0.0) {
+    for (int i = 0; i < 3; ++i) {
+      const double limit = config_.clip * std::max(m.scale[i], config_.clip_floor);
+      e[i] = std::clamp(e[i], -limit, limit);
+    }
+  }
+  if (!first) m.scale += (e.cwiseAbs() - m.scale) / (4.0 * bins_);
+  const Vec delta = mu * e;
   m.table[b] += delta;
   m.table_sum += delta;
 }

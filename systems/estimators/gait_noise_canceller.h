@@ -9,9 +9,16 @@
 // The table P (M bins of Vector<3>) is the gait-periodic component of s, learnt from the sample
 // c = floor(M / 2) samples back, detrended by the centred mean over L = 2c + 1 samples (one
 // cycle, so a disturbance that is constant or linear over the cycle does not enter the table):
-//   r = s_{k-c} - (1/L) sum_{j=k-L+1..k} s_j,     P[b] += mu_b (r - P[b]),   b = b_{k-c},
-//   mu_b = max(1 / n_b, learning_rate)            n_b: updates of bin b so far (a plain mean
-//                                                 over the first 1 / learning_rate cycles)
+//   r = s_{k-c} - (1/L) sum_{j=k-L+1..k} s_j,     e = r - P[b],   b = b_{k-c},
+//   P[b] += mu_b clip(e),  mu_b = max(1 / n_b, learning_rate)   n_b: updates of bin b so far (a
+//                                                 plain mean over the first 1 / learning_rate cycles)
+// The update is robust to what does not repeat: per axis, once bin b is past its plain-mean
+// cycles (n_b mu >= 1), e is clipped to +-C max(sigma, sigma0), with sigma the mean |clip(e)|
+// over the last few cycles (sigma += (|clip(e)| - sigma) / (4 M) per update; before, |e| of
+// every update after a bin's first), so that a one-off push, which the detrend leaves in r at
+// nearly its size, enters the table (and is subtracted one cycle later) at most at mu C sigma
+// instead of mu times its size, while a pattern that repeats is learnt as before (its innovations
+// are within C sigma). `clip` C = 0 turns this off.
 // Learning needs the last L samples all walking on a gait of cycle T (stance + swing duration of
 // the gait input within 1e-6 T of T); y = s (no cancellation) until every bin has been learnt
 // once, while standing, and while the gait's cycle differs from T (the table is kept). A
@@ -27,7 +34,7 @@
 //                            direct feedthrough from u and gait
 // Parameters: period dt (s), gait_cycle_s T (s; T / dt within 1e-6 of an integer M >= 4),
 // smoothing_s (s per axis, >= 0: W_i = max(1, round(smoothing_s_i / dt)) <= M), learning_rate
-// mu in (0, 1]. Cost: O(1) per sample (ring buffers preallocated when the Context is made).
+// mu in (0, 1], clip C (>= 0; 0: no clipping), clip_floor sigma0 (> 0, the unit of u). Cost: O(1) per sample (ring buffers preallocated when the Context is made).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -43,6 +50,8 @@ struct GaitNoiseCancellerConfig {
   double gait_cycle_s = 0.4;   // T, s (GaitConfig::cycle_s of the controller)
   Eigen::Vector3d smoothing_s = Eigen::Vector3d::Constant(0.04);  // W_i dt, s per axis
   double learning_rate = 0.05; // mu: the table forgets with a time constant of T / mu (8 s)
+  double clip = 3.0;           // C: innovations clipped to +-C sigma (0: not clipped)
+  double clip_floor = 0.05;    // sigma0, the unit of u (N or N m): the least clipping scale
 };
 
 class GaitNoiseCanceller final : public System {
@@ -63,6 +72,7 @@ class GaitNoiseCanceller final : public System {
     std::vector<int> updates;   // n_b
     Vec table_sum = Vec::Zero();
     int bins_learnt = 0;        // bins with n_b >= 1
+    Vec scale = Vec::Zero();    // sigma per axis: the mean |clip(e)|
   };
 
   GaitNoiseCanceller(std::string name, const GaitNoiseCancellerConfig& config);

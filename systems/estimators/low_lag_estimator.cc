@@ -16,6 +16,7 @@ LowLagStageConfigs LowLagStage(const LowLagEstimatorConfig& config) {
   s.force.period_s = s.torque.period_s = config.period_s;
   s.force.gait_cycle_s = s.torque.gait_cycle_s = config.gait_cycle_s;
   s.force.learning_rate = s.torque.learning_rate = config.learning_rate;
+  s.force.clip = s.torque.clip = config.clip;
   s.force.smoothing_s = LowLagSmoothing(config.force_smoothing_s, config);
   s.torque.smoothing_s = LowLagSmoothing(config.torque_smoothing_s, config);
   return s;

@@ -36,28 +36,32 @@
 // sigma_omega = 0.01 rad/s the floors T0 hold: 0.04 s (20 samples) on x, y and on the torque,
 // 0.10 s on the vertical force, whose touch-down noise between 5 and 20 Hz does not repeat
 // exactly from cycle to cycle (its RMS about the mean at 0.5 m/s: 0.52 N with 0.04 s, 0.25 N
-// with 0.10 s). Longer floors cost compensation: `braver run drag` pitch RMS 0.862 deg with
+// with 0.10 s). Longer floors cost compensation: `braver run drag` pitch RMS (at mu = 0.05) 0.862 deg with
 // 0.04 s, 0.858 with 0.06 s, 0.895 with 0.08 s, 1.199 with 0.12 s (the fed-back lag feeds a
 // pitch oscillation); shorter ones do not help it (0.856 with 0.01-0.02 s) and raise the floor.
 //
-// The learning rate mu = 0.05 (the table's time constant T / mu = 8 s): a table that learns
-// faster forgets a one-off disturbance's echo less: a 60 N, 0.1 s push enters the table at
-// mu times its detrended size and is subtracted one cycle later, -5.3 N at mu = 0.05 and
-// -14.9 N at mu = 0.3 (the estimate's minimum 0.35-0.55 s after the push). mu = 0.3 lowers
-// `run drag`'s pitch RMS from 0.862 to 0.846 deg (the cart's gait-periodic pull is learnt
-// faster; proposed: 0.849) and the noise floor from 0.14 to 0.10 N; 0.15 gives 0.852 deg.
+// The learning rate mu = 0.3 (the table's time constant T / mu = 1.3 s) with the innovation
+// clipped to 3 sigma (gait_noise_canceller.h). Unclipped, a table that learns faster echoes a
+// one-off disturbance more: a 60 N, 0.1 s push enters it at mu times its detrended size and is
+// subtracted one cycle later, the estimate's minimum 0.35-0.55 s after the push start -5.3 N at
+// mu = 0.05 and -14.9 N at mu = 0.3; clipped at mu = 0.3: -1.7 N. The faster table learns the
+// cart's gait-periodic pull in `braver run drag`: pitch RMS (deg) at 0.1 / 0.05 / 0.15 m/s
+// 0.845 / 0.876 / 0.817 with mu = 0.3 clipped, 0.846 / 0.875 / 0.817 unclipped, 0.862 / 0.886 /
+// 0.824 at mu = 0.05 (mu = 0.15: 0.852 at 0.1 m/s), the proposed estimator 0.849 / 1.505 / 0.821.
+// The cost: the noise floor 0.14 N (0.10 N unclipped, 0.14 N at mu = 0.05), the Fig. 5 sines
+// 0.53 N / 0.17 N m (0.52 / 0.16 at 0.05), eq. 32 MSE 0.615 (N m)^2 (3 seeds; 0.590 at 0.05).
 //
 // Method chosen, and the alternatives measured (offline, on the raw estimates f_ext_raw and
 // tau_ext_raw of `run walk --maf off` logs, the same walks; RMSE after 2 s of the noiseless
 // Fig. 5 sines, 10 N force / 2.5 N m torque; the vertical force's RMS about its mean at
 // 0.5 m/s without disturbance; the 60 N push's centroid delay; the eq. 32 torque MSE; these
 // comparisons were made with the planned-or-loaded front end, before the change above):
-//  - chosen: a gait-phase-indexed table of the periodic component, learnt slowly (detrended by
-//    one cycle's centred mean, so that a slow disturbance does not enter it) and subtracted,
+//  - chosen: a gait-phase-indexed table of the periodic component, learnt over cycles (detrended
+//    by one cycle's centred mean, so that a slow disturbance does not enter it) and subtracted,
 //    after a short moving average whose length follows the gyro noise: then 0.57 N / 0.18 N m,
 //    vertical 0.25 N, push +0.007 s, eq. 32 MSE 1.50 (N m)^2 (10 seeds; 1.61 for eq. 18). With
-//    every leg kept and T1 = 0.20 s (closed loop, `braver run walk` / `run observers`):
-//    0.52 N / 0.16 N m, push +0.009 s, eq. 32 MSE 0.59 (N m)^2.
+//    every leg kept, T1 = 0.20 s and mu = 0.3 clipped (closed loop, `braver run walk` / `run
+//    observers`): 0.53 N / 0.17 N m, push +0.016 s, eq. 32 MSE 0.615 (N m)^2 (3 seeds).
 //  - a Kalman filter with the disturbance as a random walk plus 10 or 20 oscillators at the
 //    gait harmonics (steady-state gain): its random walk makes the disturbance path a
 //    first-order low-pass, so it trades lag against noise like one: 1.13 N / 0.32 N m with a
@@ -86,7 +90,8 @@ struct LowLagEstimatorConfig : EstimatorFrontEndConfig {
   Eigen::Vector3d force_smoothing_s{0.04, 0.04, 0.10};   // T0 per axis (x, y, z), s
   Eigen::Vector3d torque_smoothing_s{0.04, 0.04, 0.04};  // T0 per axis, s
   double noise_smoothing_s = 0.20;  // T1, s: the smoothing at sigma_omega = 1 rad/s
-  double learning_rate = 0.05;      // the tables' forgetting rate per cycle
+  double learning_rate = 0.3;       // mu: the tables' forgetting rate per cycle (T / mu = 1.3 s)
+  double clip = 3.0;                // C: the tables' innovations clipped to +-C sigma (0: off)
 };
 
 // T_s per axis from the rule above (floors, T1 and kf.gyro_noise of `config`).

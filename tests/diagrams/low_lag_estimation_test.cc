@@ -88,7 +88,7 @@ TEST(LowLagEstimation, SeesThePushAtItsSizeAndWithoutDelay) {
 // No disturbance: the estimate's RMS (about zero, the truth) is the noise floor, at most 0.3 N
 // per force axis and 0.15 N m per torque axis, at three speeds and two other gait cycles (set
 // through the controller's config; eq. 18's window and the tables follow it). Measured: at most
-// 0.14 N and 0.09 N m. The proposed estimator's vertical RMS, printed beside it, is its
+// 0.14 N and 0.08 N m. The proposed estimator's vertical RMS, printed beside it, is its
 // front end's +0.5 N bias (the 15 N contact threshold; low_lag_estimator.h), which the low-lag
 // front end does not have: its mean is asserted within 0.1 N / 0.02 N m of zero (measured:
 // at most 0.06 N, 0.001 N m).

@@ -1,7 +1,8 @@
 // GaitNoiseCanceller against closed forms: a pattern that repeats every gait cycle is removed
 // exactly (odd bin count) or up to the detrend's closed-form residue (even bin count), a constant
 // and a slow sine pass with the short moving average's own gain, the smoothing is per axis, and
-// bad parameters, NaN inputs and a gait of another cycle are handled.
+// a one-off spike is not echoed once the table's innovations are clipped, and bad parameters,
+// NaN inputs and a gait of another cycle are handled.
 #include "systems/estimators/gait_noise_canceller.h"
 
 #include <gtest/gtest.h>
@@ -204,6 +205,42 @@ TEST(GaitNoiseCancellerTest, NanInputHoldsTheLastSmoothedValueAndIsNotLearnt) {
   }
 }
 
+// A one-off spike (50 on 5 samples, after 8 cycles of an exactly periodic pattern: M = 201, no
+// smoothing, mu = 0.3) passes at its full size. Unclipped (clip = 0) it enters the table at
+// mu times its detrended size, mu A (1 - 5 / L) = 12.6, and is subtracted one cycle later;
+// clipped (C = 3, the pattern learnt exactly so sigma = 0 and the limit is C sigma0 = 0.15) the
+// table moves by at most mu C sigma0 = 0.045 per bin, and the echo (the bin's change less the
+// mean's) stays within twice that.
+TEST(GaitNoiseCancellerTest, AOneOffSpikeIsNotEchoedWhenClipped) {
+  const double cycle = 0.402;
+  const auto p = Pattern(201, 7);
+  const V3 c(0.5, -1.0, 2.0);
+  const double amp = 50.0, mu = 0.3;
+  double echo[2], passed[2];
+  for (int clipped = 0; clipped < 2; ++clipped) {
+    GaitNoiseCancellerConfig config = Config(cycle, 0.0);
+    config.learning_rate = mu;
+    config.clip = clipped ? 3.0 : 0.0;
+    GaitNoiseCanceller block("c", config);
+    Driver d(block);
+    echo[clipped] = 0.0;
+    passed[clipped] = amp;
+    for (long k = 0; k < 11 * 201; ++k) {
+      const bool spike = k >= 8 * 201 + 50 && k < 8 * 201 + 55;
+      const V3 y = d.Step(c + p[k % 201] + (spike ? V3::Constant(amp) : V3::Zero()), Walking(k, 201, cycle));
+      if (spike) passed[clipped] = std::min(passed[clipped], (y - c).minCoeff());
+      if (k >= 9 * 201) echo[clipped] = std::max(echo[clipped], (y - c).cwiseAbs().maxCoeff());
+    }
+  }
+  test::Report("one-off spike: largest echo unclipped", echo[0]);
+  test::Report("one-off spike: largest echo clipped", echo[1]);
+  // Within 0.01: the table's mean moves while the spike is in the centred windows of updates.
+  EXPECT_NEAR(passed[0], amp, 0.01);
+  EXPECT_NEAR(passed[1], amp, 0.01);
+  EXPECT_GT(echo[0], 0.8 * mu * amp * (1.0 - 5.0 / 201.0));
+  EXPECT_LE(echo[1], 2.0 * mu * 3.0 * 0.05);
+}
+
 TEST(GaitNoiseCancellerTest, BadParametersAreNamed) {
   using test::ExpectInputError;
   ExpectInputError([] { GaitNoiseCanceller("c", Config(0.401, 0.04)); }, {"'c'", "gait_cycle_s", "whole number"});
@@ -215,6 +252,16 @@ TEST(GaitNoiseCancellerTest, BadParametersAreNamed) {
     GaitNoiseCancellerConfig c = Config(0.4, 0.04);
     c.learning_rate = mu;
     ExpectInputError([&] { GaitNoiseCanceller("c", c); }, {"learning_rate", "(0, 1]"});
+  }
+  for (double clip : {-1.0, std::nan("")}) {
+    GaitNoiseCancellerConfig c = Config(0.4, 0.04);
+    c.clip = clip;
+    ExpectInputError([&] { GaitNoiseCanceller("c", c); }, {"'c'", "clip"});
+  }
+  for (double floor : {0.0, std::nan("")}) {
+    GaitNoiseCancellerConfig c = Config(0.4, 0.04);
+    c.clip_floor = floor;
+    ExpectInputError([&] { GaitNoiseCanceller("c", c); }, {"'c'", "clip_floor"});
   }
   GaitNoiseCancellerConfig c = Config(0.4, 0.04);
   c.period_s = 0.0;
