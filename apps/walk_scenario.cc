@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "apps/fault_options.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/replay_page.h"
 #include "diagrams/controller_config_file.h"
+#include "diagrams/fault_summary.h"
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
@@ -41,7 +43,8 @@ void WritePlots(const std::string& log, const std::string& out) {
 // them (s after the push ends; -1 if one never recovered or the robot fell), and push_peak_dv
 // (m/s, the largest velocity change along a push's axis).
 std::string SummaryJson(const WalkOptions& o, const WalkResult& r) {
-  std::string json = ToJson(r.summary);
+  std::string json = AppendFaultSummary(
+      ToJson(r.summary), SummarizeFaults(r.loop, r.log_context(), Terrain(o.plant.terrain), o.actuators.identity() ? 1.0 : o.actuators.limit_fraction));
   double recovery = 0.0, peak = 0.0;
   bool pushed = false;
   for (const auto& d : o.disturbances) {
@@ -97,6 +100,8 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,lowlag,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
   app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
   AddEngineOption(app, &o.plant.engine);
+  FaultFlags faults;
+  AddFaultOptions(app, &faults);
   app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
   bool realtime = false;
   int rt_priority = 0;
@@ -109,6 +114,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   if (!speed_profile.empty()) o.speed_profile = ParseSpeedProfile(speed_profile, kMinWalkSpeed, kMaxWalkSpeed);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
   if (!urdf.empty()) o.plant.urdf_path = urdf;
+  ApplyFaultFlags(faults, seed, &o);
   if (!config.empty()) LoadControllerConfig(config, &o.controller);
   o.estimator = estimator;
   o.moving_average = maf == "on";

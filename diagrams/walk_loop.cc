@@ -22,6 +22,8 @@
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/primitives/constant.h"
 #include "systems/primitives/piecewise_linear_source.h"
+#include "systems/sensors/encoder_stuck.h"
+#include "systems/sensors/imu_dropout.h"
 #include "systems/sensors/joint_encoders.h"
 
 namespace braver {
@@ -100,26 +102,6 @@ std::string ObserverName(const std::string& observer) {
 
 namespace {
 
-// Sets the IMU sample to NaN during a time window (fault injection for tests).
-class ImuFault final : public System {
- public:
-  ImuFault(std::string name, double start, double duration, double period) : System(std::move(name)), start_(start), end_(start + duration) {
-    DeclarePeriod(period);
-    in_ = DeclareInput<ImuSample>("in");
-    out_ = DeclareOutput<ImuSample>("out", "", &ImuFault::Calc, {in_.index});
-  }
-  std::string kind() const override { return "ImuFault"; }
-  InputPort<ImuSample> in_;
-  OutputPort<ImuSample> out_;
-
- private:
-  void Calc(const Context& c, ImuSample* out) const {
-    *out = c.input(in_);
-    if (c.time() >= start_ - 1e-9 && c.time() < end_ - 1e-9) out->specific_force.setConstant(std::nan(""));
-  }
-  double start_, end_;
-};
-
 // The torso position and velocity of a RobotState, for the log.
 class StatePv final : public System {
  public:
@@ -162,7 +144,18 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   PlantConfig pc = o.plant;
   if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = BraverNominalStance();
   auto& plant = b.Add<BraverPlant>("plant", pc, T);
-  loop.model = std::make_unique<RobotModel>(plant.model());
+  // The controller's model: the nominal URDF, whatever model error the plant simulates.
+  if (o.model_urdf_path.empty() && pc.model_error.identity()) {
+    loop.model = std::make_unique<RobotModel>(plant.model());
+  } else {
+    const std::string& path = !o.model_urdf_path.empty() ? o.model_urdf_path : pc.urdf_path.empty() ? UrdfModel::BraverUrdfPath() : pc.urdf_path;
+    loop.model = std::make_unique<RobotModel>(UrdfModel::FromFile(path));
+    if (loop.model->joint_names() != plant.model().joint_names()) {
+      throw InputError("the controller's URDF " + path + " and the plant's " + plant.model().source() +
+                       " have different joints: a model error may change masses and inertias, not the robot's structure");
+    }
+  }
+  if (o.attitude != "exact" && o.attitude != "mahony") throw InputError("unknown attitude source '" + o.attitude + "'; valid: exact, mahony");
   auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
   System* command_block = nullptr;
   if (o.speed_profile.empty()) {
@@ -194,21 +187,37 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   } else {
   // Sensors, base state estimation, disturbance observers.
   auto& imu = b.Add<ImuModel>("imu", o.imu);
-  JointEncodersConfig enc_config;
+  JointEncodersConfig enc_config = o.encoders;
   enc_config.period_s = T;
   auto& encoders = b.Add<JointEncoders>("encoders", enc_config);
   b.Connect(plant.torso(), imu.torso());
   b.Connect(plant.state(), encoders.state());
   OutputPort<ImuSample> imu_out = imu.sample();
   if (o.imu_nan_start_s >= 0.0) {
-    auto& fault = b.Add<ImuFault>("imu_fault", o.imu_nan_start_s, o.imu_nan_duration_s, T);
-    b.Connect(imu.sample(), fault.in_);
-    imu_out = fault.out_;
+    auto& dropout = b.Add<ImuDropout>("imu_dropout", o.imu_nan_start_s, o.imu_nan_duration_s, T);
+    b.Connect(imu_out, dropout.in());
+    imu_out = dropout.out();
+  }
+  if (o.attitude == "mahony") {
+    MahonyFilterConfig mc = o.mahony;
+    mc.period_s = T;
+    mc.gravity = o.imu.gravity;
+    auto& attitude = b.Add<MahonyFilter>("attitude_filter", mc);
+    b.Connect(imu_out, attitude.imu_in());
+    imu_out = attitude.imu();
+    b.Connect(attitude.health(), log.AddChannel<EstimatorHealth>("health_attitude", {"attitude_valid", "attitude_bad_samples", "attitude_singular"}));
+  }
+  OutputPort<JointSample> joints_out = encoders.sample();
+  if (o.encoder_stuck_joint >= 0) {
+    auto& stuck = b.Add<EncoderStuck>("encoder_stuck", o.encoder_stuck_joint, o.encoder_stuck_start_s, o.encoder_stuck_duration_s, T);
+    b.Connect(joints_out, stuck.in());
+    joints_out = stuck.out();
   }
   auto& base = b.Add<BaseStateEstimator>("base_state_estimator", *loop.model);
   base_ptr = &base;
   b.Connect(imu_out, base.imu());
-  b.Connect(encoders.sample(), base.joints());
+  b.Connect(joints_out, base.joints());
+  b.Connect(base.health(), log.AddChannel<EstimatorHealth>("health_base", {"base_est_valid", "base_est_bad_samples", "base_est_singular"}));
   b.Connect(controller.GetOutput<GaitState>("gait"), base.gait());
   b.Connect(o.estimated_state ? base.state() : plant.state(), controller.GetInput<RobotState>("state"));
   // The observers' model: at the estimated state (proprioceptive), shared with the controller
@@ -270,7 +279,18 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   }
   }
   b.Connect(command.GetOutput<Eigen::Vector3d>("y"), controller.GetInput<Eigen::Vector3d>("command"));
-  b.Connect(controller.GetOutput<V6>("tau"), plant.tau());
+  if (o.actuators.identity()) {
+    b.Connect(controller.GetOutput<V6>("tau"), plant.tau());
+  } else {
+    ActuatorModelConfig ac = o.actuators;
+    ac.period_s = T;
+    auto& actuators = b.Add<ActuatorModel>("actuators", ac, Vector6d(loop.model->effort_limits().tail<6>()));
+    b.Connect(controller.GetOutput<V6>("tau"), actuators.command());
+    b.Connect(actuators.tau(), plant.tau());
+    std::vector<std::string> cols;
+    for (const auto& n : loop.model->joint_names()) cols.push_back("tau_applied_" + n);
+    b.Connect(actuators.tau(), log.AddChannel<V6>("tau_applied", cols, std::vector<std::string>(6, "N m")));
+  }
   b.Connect(disturbance.wrench(), plant.wrench());
   b.Connect(plant.state(), telemetry.state());
   b.Connect(plant.contact(), telemetry.contact());

@@ -12,7 +12,10 @@
 
 #include "plants/braver_plant.h"
 #include "plants/disturbance_spec.h"
+#include "systems/estimators/mahony_filter.h"
+#include "systems/primitives/actuator_model.h"
 #include "systems/sensors/imu_model.h"
+#include "systems/sensors/joint_encoders.h"
 #include "systems/controllers/controller_config.h"
 #include "systems/framework/diagram.h"
 #include "systems/framework/diagram_builder.h"
@@ -49,8 +52,23 @@ struct WalkOptions {
   // false (default): the base state estimator's state (IMU + encoders + leg odometry), i.e. the
   // observers are proprioceptive whatever the controller reads; true: the controller's state.
   bool observers_on_controller_state = false;
-  // Fault injection for tests: the IMU sample is NaN during [start, start + duration).
+  // Fault injection (README "Faults and the robustness matrix"). The plant's model error and
+  // terrain are in `plant` (plant.model_error, plant.terrain); the controller's model is read
+  // from `model_urdf_path` (empty: the plant's URDF file, without the plant's model error).
+  std::string model_urdf_path;
+  // IMU samples lost (every field NaN, ImuDropout) during [start, start + duration), s.
   double imu_nan_start_s = -1.0, imu_nan_duration_s = 0.0;
+  JointEncodersConfig encoders;      // noise, quantization, seed; the period follows the controller
+  // Joint `encoder_stuck_joint`'s reading held during [start, start + duration) (EncoderStuck); -1: none.
+  int encoder_stuck_joint = -1;
+  double encoder_stuck_start_s = 0.0, encoder_stuck_duration_s = 0.0;
+  // Where the IMU's orientation comes from: "exact" (the IMU model's true R) or "mahony" (the
+  // MahonyFilter on its gyro and accelerometer, after the dropout).
+  std::string attitude = "exact";
+  MahonyFilterConfig mahony;
+  // Between the controller and the plant: delay, torque noise, torque limit (ActuatorModel; the
+  // identity by default, then not in the diagram). Logged as tau_applied_<joint> when present.
+  ActuatorModelConfig actuators;
   // Called on the loop's builder (named "walk") after every block is added and connected, just
   // before Build(): the caller's own blocks beside the paper's (e.g. an observer written in
   // Python, python/), connected by name ("plant.state", "proposed.wrench", ...).

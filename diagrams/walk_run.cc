@@ -24,13 +24,14 @@ void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits&
       4);
   sim.AddStopCondition(
       "fell",
-      [&plant, limits](const DiagramContext& c) -> std::optional<std::string> {
+      [&plant, limits, terrain = Terrain(plant.config().terrain)](const DiagramContext& c) -> std::optional<std::string> {
         const RobotState& s = c.Get(plant.state());
         if (!s.q.allFinite() || !s.v.allFinite()) return std::string("the state is not finite");
         const Eigen::Vector3d rpy = RollPitchYaw(s.q[3], s.q[4], s.q[5], s.q[6]);
         char buf[160];
-        if (s.q[2] < limits.min_height) {
-          std::snprintf(buf, sizeof buf, "torso too low: z = %.3f m < %.3f m", s.q[2], limits.min_height);
+        const double ground = terrain.flat() ? 0.0 : terrain.HeightAt(s.q[0], s.q[1]);
+        if (s.q[2] - ground < limits.min_height) {
+          std::snprintf(buf, sizeof buf, "torso too low: z = %.3f m above the ground < %.3f m", s.q[2] - ground, limits.min_height);
           return std::string(buf);
         }
         if (std::abs(rpy[0]) > limits.max_tilt || std::abs(rpy[1]) > limits.max_tilt) {

@@ -1,7 +1,7 @@
 #pragma once
 // RunWalk: builds the walking loop, runs it with the divergence detector (the plant's
 // Divergence(): a non-finite input or state, a failed integrator step; summary.diverged) and the
-// fall detector (torso origin below min_height or |roll|, |pitch| above max_tilt; summary.fell),
+// fall detector (torso origin below min_height above the terrain or |roll|, |pitch| above max_tilt; summary.fell),
 // and summarizes it. Used by the apps and the closed-loop tests. With `realtime`, the 500 Hz
 // samples are paced against the wall clock (RealtimePacer; summary.realtime holds latency,
 // jitter and misses).

@@ -42,6 +42,12 @@ void ValidatePlantConfig(const PlantConfig& c) {
     Require(c.cart.rope_stiffness > 0.0, "cart.rope_stiffness", "> 0 N/m", c.cart.rope_stiffness);
     Require(c.cart.rope_damping >= 0.0, "cart.rope_damping", ">= 0 N s/m", c.cart.rope_damping);
   }
+  Terrain{c.terrain};  // InputError on a bad slope or step
+  ValidateModelError(c.model_error);
+  if (c.engine == PlantEngine::kMujoco && (!c.terrain.flat() || !c.model_error.identity())) {
+    throw InputError("a terrain (--slope, --step) and a model error (--plant-scale) are simulated on the Simbody plant "
+                     "only: use --engine simbody");
+  }
   if (c.engine == PlantEngine::kMujoco) {
     if (c.integrator.kind == PlantIntegrator::kRungeKuttaMerson) {
       throw InputError("PlantConfig.integrator.kind = RungeKuttaMerson is Simbody's; on MuJoCo use "

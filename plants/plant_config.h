@@ -6,6 +6,9 @@
 
 #include <Eigen/Core>
 
+#include "plants/model_error.h"
+#include "plants/terrain.h"
+
 namespace braver {
 
 // How the torso is held (for tests and tuning, not for experiments).
@@ -133,10 +136,15 @@ struct PlantConfig {
   CartConfig cart;
   BoxConfig box;
   IntegratorConfig integrator;
+  // The ground (Simbody only; default flat z = 0) and how the simulated robot differs from its
+  // URDF (Simbody only; the controller keeps the URDF): plants/terrain.h, plants/model_error.h.
+  TerrainConfig terrain;
+  ModelErrorConfig model_error;
   // Initial joint positions (rad or m, q order); empty: 0 clamped into each joint's limits.
   Eigen::VectorXd initial_joint_positions;
   // The torso starts level at x = y = 0, its origin at this height (m); < 0: the height at
-  // which the lowest foot sphere just touches the ground. The gantries hold it at this pose.
+  // which the lowest foot sphere just touches the ground (on a terrain: its highest point under
+  // the feet). The gantries hold it at this pose.
   double initial_torso_height = -1.0;
 };
 

@@ -37,7 +37,7 @@ struct Inputs {
   Eigen::VectorXd tau;  // clamped joint torques
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector2d> anchors;  // m, world x y, one per foot
+  std::vector<Eigen::Vector2d> anchors;  // m, ground-frame x y (plants/terrain.h), one per foot
 };
 
 // What the force element knows; identical for both worlds (same mobilized-body numbering).
@@ -63,7 +63,7 @@ void FootKinematics(const ForceModel& fm, const SimTK::SimbodyMatterSubsystem& m
   const SimTK::MobilizedBody& body = matter.getMobilizedBody(fm.foot_body[i]);
   const SimTK::Transform& x_gb = body.getBodyTransform(s);
   const SimTK::Vec3 c = x_gb * ToVec3(fm.foot_centre[i]);
-  const SimTK::Vec3 point = c - SimTK::Vec3(0, 0, fm.foot_model[i].radius());
+  const SimTK::Vec3 point = ToVec3(fm.foot_model[i].ContactPoint(ToEigen(c)));
   *station = ~x_gb * point;
   *centre = ToEigen(c);
   *point_velocity = ToEigen(body.findStationVelocityInGround(s, *station));
@@ -206,7 +206,7 @@ struct SimbodyPlant::Impl {
     fm.gravity = config.gravity ? config.gravity_magnitude : 0.0;
     for (const FootSphere& f : model.feet()) {
       fm.foot_centre.push_back(f.center);
-      fm.foot_model.emplace_back(config.contact, f.radius);
+      fm.foot_model.emplace_back(config.contact, f.radius, Terrain(config.terrain));
     }
     if (config.box.enabled) box = BoxInertial(config.box);
     bare = MakeWorld(options);
@@ -277,8 +277,22 @@ struct SimbodyPlant::Impl {
     out.mass = model.total_mass();
   }
 
+  // On a terrain the torso is lifted so that the feet clear it: each sphere centre must be
+  // R / cos(s) above the surface at its x y (a sphere on a plane of slope s).
   Eigen::VectorXd Standing(const Eigen::VectorXd& joints, double clearance) {
-    return braver::StandingConfiguration(model, &kinematics, joints, clearance);
+    Eigen::VectorXd q = braver::StandingConfiguration(model, &kinematics, joints, clearance);
+    const Terrain terrain(config.terrain);
+    if (terrain.flat()) return q;
+    kinematics.Update(q, Eigen::VectorXd::Zero(q.size() - 1));
+    double lift = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < kinematics.num_feet(); ++i) {
+      const Eigen::Vector3d c = kinematics.foot_position(i);
+      const double r = model.feet()[i].radius;
+      const double need = terrain.HeightAt(c.x(), c.y()) + r / terrain.normal().z() + clearance;
+      lift = std::max(lift, need - c.z());
+    }
+    q[2] += lift;
+    return q;
   }
 
   bool BoxAttachedAt(double t) const {
@@ -359,7 +373,7 @@ struct SimbodyPlant::Impl {
       SimTK::Vec3 station;
       FootKinematics(fm, w.matter, w.state, static_cast<int>(i), &centre, &point_velocity,
                      &station);
-      inputs.anchors[i] = reset ? Eigen::Vector2d(centre.head<2>())
+      inputs.anchors[i] = reset ? fm.foot_model[i].RestAnchor(centre)
                                 : fm.foot_model[i].UpdateAnchor(centre, point_velocity,
                                                                 inputs.anchors[i]);
     }
@@ -562,8 +576,9 @@ struct SimbodyPlant::Impl {
 };
 
 SimbodyPlant::SimbodyPlant(const PlantConfig& config)
-    : SimbodyPlant(UrdfModel::FromFile(config.urdf_path.empty() ? UrdfModel::BraverUrdfPath()
-                                                                : config.urdf_path),
+    : SimbodyPlant(ApplyModelError(UrdfModel::FromFile(config.urdf_path.empty() ? UrdfModel::BraverUrdfPath()
+                                                                                : config.urdf_path),
+                                   config.model_error),
                    config) {}
 
 SimbodyPlant::SimbodyPlant(const UrdfModel& model, const PlantConfig& config)

@@ -457,6 +457,21 @@ void UrdfModel::MergeFixedJoints() {
   body_of_link_ = body_of;
 }
 
+UrdfModel UrdfModel::WithLinkInertial(int i, const UrdfInertial& inertial) const {
+  if (i < 0 || i >= static_cast<int>(links_.size())) {
+    throw InputError("URDF '" + source_ + "': no link " + std::to_string(i) + " (it has " + std::to_string(links_.size()) + ")");
+  }
+  if (!(inertial.mass > 0.0) || !inertial.com.allFinite() || !inertial.inertia.allFinite()) {
+    throw InputError("URDF '" + source_ + "', link '" + links_[i].name + "': a changed mass must be > 0 kg and finite");
+  }
+  UrdfModel m = *this;
+  m.links_[i].inertial = inertial;
+  m.links_[i].has_inertial = true;
+  m.MergeFixedJoints();
+  m.FindFeet();
+  return m;
+}
+
 void UrdfModel::FindFeet() {
   feet_.clear();
   for (size_t i = 0; i < links_.size(); ++i) {

@@ -122,6 +122,10 @@ class UrdfModel {
   // Body that carries link i of links(), and the pose of that link's frame in the body frame.
   int body_of_link(int i) const { return body_of_link_[i]; }
   const Eigen::Isometry3d& link_in_body(int i) const { return link_in_body_[i]; }
+  // A copy whose link i (index into links()) has these mass properties (mass > 0 kg, inertia
+  // about the CoM in link axes, kg m^2); the merged bodies and the total mass are recomputed.
+  // For model-error studies (plants/model_error.h). Throws InputError on a bad index or mass.
+  UrdfModel WithLinkInertial(int i, const UrdfInertial& inertial) const;
 
  private:
   UrdfModel() = default;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -71,10 +72,12 @@ void ResultsWriter::Write(const std::string& dir, const SweepPlan& plan,
      << " fell, " << failed << " failed" << (pending ? ", " + std::to_string(pending) + " not run" : "")
      << " (every field: results.csv)\n\n| point |";
   for (const auto& a : plan.axis_names) md << " " << a << " |";
-  md << " status | wall s | run |\n|---|";
-  for (size_t k = 0; k < plan.axis_names.size(); ++k) md << "---|";
+  md << " status |";
+  for (const auto& c : plan.table_columns) md << " " << c << " |";
+  md << " wall s | run |\n|---|";
+  for (size_t k = 0; k < plan.axis_names.size() + plan.table_columns.size(); ++k) md << "---|";
   md << "---|---|---|\n";
-  const size_t shown = std::min<size_t>(plan.points.size(), 50);
+  const size_t shown = plan.table_columns.empty() ? std::min<size_t>(plan.points.size(), 50) : plan.points.size();
   for (size_t i = 0; i < shown; ++i) {
     const SweepPoint& p = plan.points[i];
     const auto& o = outcomes[i];
@@ -82,8 +85,22 @@ void ResultsWriter::Write(const std::string& dir, const SweepPlan& plan,
     for (const auto& [_, v] : p.axis_values) md << " " << v << " |";
     char wall[32] = "";
     if (o) std::snprintf(wall, sizeof wall, "%.3g", o->wall_s);
-    md << " " << (o ? (o->status() == PointOutcome::Status::kFailed ? o->Describe() : o->StatusName()) : "not run")
-       << " | " << wall << " | runs/" << p.id << " |\n";
+    md << " " << (o ? (o->status() == PointOutcome::Status::kFailed ? o->Describe() : o->StatusName()) : "not run") << " |";
+    for (const auto& c : plan.table_columns) {
+      const auto it = summaries[i].find(c);
+      std::string cell = it == summaries[i].end() ? "" : it->second;
+      for (char& ch : cell)
+        if (ch == '|' || ch == '\n') ch = '/';
+      char num[32];
+      char* end = nullptr;
+      const double v = cell.empty() ? 0.0 : std::strtod(cell.c_str(), &end);
+      if (!cell.empty() && end && *end == '\0') {  // numbers to 4 significant digits
+        std::snprintf(num, sizeof num, "%.4g", v);
+        cell = num;
+      }
+      md << " " << cell << " |";
+    }
+    md << " " << wall << " | runs/" << p.id << " |\n";
   }
   if (shown < plan.points.size()) md << "\n(" << plan.points.size() - shown << " more rows in results.csv)\n";
 }

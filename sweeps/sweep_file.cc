@@ -16,6 +16,7 @@ namespace {
 struct Axis {
   std::string name, flag, config;  // flag or config set, or neither (a template variable)
   std::vector<std::string> values;
+  std::vector<std::vector<std::string>> case_args;  // a cases axis: the flags of each case
   int line = 0;
 };
 
@@ -57,10 +58,10 @@ Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
   if (!a.IsMap()) c.Fail(a, where + " must be a map such as {flag: --speed, values: [0, 0.1]}");
   Axis x;
   x.line = a.Mark().line + 1;
-  static const std::set<std::string> known = {"name", "flag", "config", "values", "from", "to", "count", "seeds"};
+  static const std::set<std::string> known = {"name", "flag", "config", "values", "from", "to", "count", "seeds", "cases"};
   for (const auto& kv : a) {
     const std::string k = kv.first.Scalar();
-    if (!known.count(k)) c.Fail(kv.first, where + ": unknown key '" + k + "'; valid keys: name, flag, config, values, from, to, count, seeds");
+    if (!known.count(k)) c.Fail(kv.first, where + ": unknown key '" + k + "'; valid keys: name, flag, config, values, from, to, count, seeds, cases");
   }
   if (a["flag"]) x.flag = Scalar(c, a["flag"], where + ".flag");
   if (a["config"]) x.config = Scalar(c, a["config"], where + ".config");
@@ -70,9 +71,28 @@ Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
   if (x.flag == "--out" || x.flag == "--validate") c.Fail(a["flag"], where + ": " + x.flag + " is set by the sweep itself, it cannot be an axis");
   if (x.name.empty()) x.name = !x.flag.empty() ? x.flag.substr(2) : x.config;
   if (x.name.empty()) c.Fail(a, where + " needs a name, a flag or a config key");
-  const int kinds = (a["values"] ? 1 : 0) + (a["from"] || a["to"] || a["count"] ? 1 : 0) + (a["seeds"] ? 1 : 0);
-  if (kinds != 1) c.Fail(a, "axis '" + x.name + "' needs exactly one of: values: [...], from/to/count, seeds");
-  if (a["values"]) {
+  const int kinds = (a["values"] ? 1 : 0) + (a["from"] || a["to"] || a["count"] ? 1 : 0) + (a["seeds"] ? 1 : 0) + (a["cases"] ? 1 : 0);
+  if (kinds != 1) c.Fail(a, "axis '" + x.name + "' needs exactly one of: values: [...], from/to/count, seeds, cases");
+  if (a["cases"]) {
+    // cases: {label: "--flag value --flag value", ...}: each case adds its flags (split at spaces).
+    const YAML::Node cs = a["cases"];
+    if (!x.flag.empty() || !x.config.empty()) c.Fail(a, "axis '" + x.name + "': a cases axis gives its own flags; drop flag/config");
+    if (!cs.IsMap() || cs.size() == 0) c.Fail(cs, "axis '" + x.name + "': cases must be a map of label: \"--flag value ...\" (\"\" for none)");
+    std::set<std::string> labels;
+    for (const auto& kv : cs) {
+      const std::string label = Scalar(c, kv.first, "axis '" + x.name + "': a case label");
+      if (!labels.insert(label).second) c.Fail(kv.first, "axis '" + x.name + "': the case '" + label + "' is listed twice");
+      std::istringstream words(Scalar(c, kv.second, "axis '" + x.name + "': case '" + label + "'"));
+      std::vector<std::string> args;
+      for (std::string w; words >> w;) {
+        if (w == "--out" || w == "--validate") c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "': " + w + " is set by the sweep itself");
+        args.push_back(w);
+      }
+      if (!args.empty() && args[0].rfind("--", 0) != 0) c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "' must start with a flag (--...)");
+      x.values.push_back(label);
+      x.case_args.push_back(args);
+    }
+  } else if (a["values"]) {
     if (!a["values"].IsSequence() || a["values"].size() == 0) c.Fail(a["values"], "axis '" + x.name + "': values must be a non-empty list");
     for (const auto& v : a["values"]) {
       if (!x.config.empty() && v.IsSequence()) {  // a vector-valued config key, e.g. trunk.kp_com: [0, 0, 300]
@@ -150,12 +170,16 @@ SweepPlan SweepFile::Parse(const std::string& text, const std::string& source) {
   if (!root.IsMap()) c.Fail(root, "must be a map with scenario, flags, axes (see the README section 'Sweeps')");
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
-    if (k != "scenario" && k != "flags" && k != "axes" && k != "zip")
-      c.Fail(kv.first, "unknown key '" + k + "'; valid keys: scenario, flags, axes, zip");
+    if (k != "scenario" && k != "flags" && k != "axes" && k != "zip" && k != "table")
+      c.Fail(kv.first, "unknown key '" + k + "'; valid keys: scenario, flags, axes, zip, table");
   }
   SweepPlan plan;
   if (!root["scenario"]) c.Fail(root, "needs 'scenario: walk' (or drop, observers)");
   plan.scenario = Scalar(c, root["scenario"], "scenario");
+  if (const YAML::Node tn = root["table"]; tn && !tn.IsNull()) {
+    if (!tn.IsSequence()) c.Fail(tn, "table must be a list of summary.json fields for results.md, e.g. table: [reason, drift_x_m]");
+    for (const auto& f : tn) plan.table_columns.push_back(Scalar(c, f, "table entry"));
+  }
   // Fixed flags, in order; a list repeats the flag.
   std::vector<std::pair<std::string, std::string>> fixed;
   std::vector<YAML::Node> fixed_at;
@@ -264,13 +288,16 @@ SweepPlan SweepFile::Parse(const std::string& text, const std::string& source) {
         pt.args.push_back(axes[a].values[choice[a]]);
       } else if (!axes[a].config.empty()) {
         pt.config.emplace_back(axes[a].config, axes[a].values[choice[a]]);
+      } else if (!axes[a].case_args.empty()) {
+        const auto& extra = axes[a].case_args[choice[a]];
+        pt.args.insert(pt.args.end(), extra.begin(), extra.end());
       }
     }
     pt.Seal();
     plan.points.push_back(std::move(pt));
     if (p == 0) {
       for (size_t a = 0; a < axes.size(); ++a) {
-        if (axes[a].flag.empty() && axes[a].config.empty() && !used.count(axes[a].name))
+        if (axes[a].flag.empty() && axes[a].config.empty() && axes[a].case_args.empty() && !used.count(axes[a].name))
           c.Fail(an[a], "axis '" + axes[a].name + "' is used by no flag: give it a flag or config key, or use {" +
                             axes[a].name + "} in a flag value");
       }

@@ -13,8 +13,12 @@
 //                                                      #   into the point's own config file; a
 //                                                      #   value may be a list: [[0, 0, 300], ...]
 //     - {flag: --seed, seeds: 4}                       #   seeds: N (1..N) or {first: F, count: N}
+//     - {name: fault, cases: {nominal: "", mu: "--friction 0.5"}}  # named cases, each adding
+//                                                      #   its flags (split at spaces)
 //   zip: [[amp, start]]            # optional: axes that move together (same length); every other
 //                                  #   axis, and every zip group, is crossed with the rest
+//   table: [reason, drift_x_m]     # optional: summary.json fields results.md shows per point
+//                                  #   (then every point is shown)
 //
 // An axis given by `name` only is a variable for {name} templates in flag values; a flag axis is
 // also usable as {speed} (its name is the flag without dashes unless `name` is given). The

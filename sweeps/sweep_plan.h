@@ -14,6 +14,9 @@ struct SweepPlan {
   std::string scenario;                 // walk, drop, observers
   std::vector<std::string> axis_names;  // in the order of the sweep file
   std::string base_config;              // path or ""
+  // Summary fields results.md shows after each point's status (the sweep file's `table:`);
+  // empty: none. With a table every point is shown (otherwise the first 50).
+  std::vector<std::string> table_columns;
   std::vector<SweepPoint> points;
 };
 
