@@ -1,5 +1,7 @@
 #include "systems/controllers/kin_wbc.h"
 
+#include "systems/controllers/task_hierarchy.h"
+
 namespace braver {
 
 KinWbc::KinWbc(std::string name, const TaskGains& gains, double max_step_rad, double period_s)
@@ -17,21 +19,8 @@ void KinWbc::CalcReference(const Context& ctx, JointReference* out) const {
   const RobotModel& m = *ctx.input(model_).model;
   Task tasks[4];
   const int n = FillTasks(m, ctx.input(gait_), ctx.input(body_), ctx.input(swing_), gains_, tasks);
-  Vector12d dq = Vector12d::Zero(), qdot = Vector12d::Zero();
-  Matrix12d N = Matrix12d::Identity();
-  TaskInverse Jinv;
-  for (int i = 0; i < n; ++i) {
-    const Task& t = tasks[i];
-    if (t.J.rows() == 0) continue;
-    const TaskJacobian Jpre = t.J * N;
-    DampedPseudoInverse(Jpre, gains_.damping, &Jinv);
-    const TaskVector e = i == 0 ? TaskVector(TaskVector::Zero(t.J.rows())) : t.error;
-    const TaskVector xd = i == 0 ? TaskVector(TaskVector::Zero(t.J.rows())) : t.xd;
-    dq += Jinv * (e - t.J * dq);
-    qdot += Jinv * (xd - t.J * qdot);
-    TruncatedPseudoInverse(Jpre, 1e-9, &Jinv);  // exact projector for N
-    N = N * (Matrix12d::Identity() - Jinv * Jpre);
-  }
+  Vector12d dq, qdot;
+  TaskHierarchy::Kinematics(tasks, n, gains_.damping, &dq, &qdot);
   const Eigen::Matrix<double, 13, 1> q = m.q();
   out->q = q.tail<6>() + dq.tail<6>().cwiseMax(-max_step_).cwiseMin(max_step_);
   out->qd = qdot.tail<6>();

@@ -3,11 +3,21 @@
 #include <limits>
 
 #include "solvers/dense_qp_solver.h"
+#include "systems/controllers/reference_path.h"
 
 namespace braver {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 int Count(int mask) { return (mask & 1) + ((mask >> 1) & 1); }
+
+// Sizes of the QP for a contact set; `slack`: eps kept as variables (the reference path).
+struct QpSizes {
+  int n, n_eq, n_in;
+};
+QpSizes Sizes(int mask, bool slack) {
+  const int ns = Count(mask), nsw = 2 - ns, ne = slack ? 3 * ns : 0;
+  return {12 + 3 * ns + ne + 3 * nsw, 6 + ne, 5 * ns + 6 * nsw};
+}
 }  // namespace
 
 TorqueQp::TorqueQp(std::string name, const TorqueQpConfig& c, double period_s, SolverFactory make_solver)
@@ -23,12 +33,11 @@ TorqueQp::TorqueQp(std::string name, const TorqueQpConfig& c, double period_s, S
   work_ = DeclareScratch<Work>("qp", [this] {
     Work w;
     for (int mask = 1; mask <= 3; ++mask) {
-      const int ns = Count(mask), nsw = 2 - ns;
-      const int n = 12 + 6 * ns + 3 * nsw, n_eq = 6 + 3 * ns, n_in = 5 * ns + 6 * nsw;
-      w.problem[mask].Resize(n, n_eq, n_in);
+      const QpSizes z = Sizes(mask, ControllerReferencePath());
+      w.problem[mask].Resize(z.n, z.n_eq, z.n_in);
       w.solver[mask] = make_solver_();
-      if (auto* dense = dynamic_cast<DenseQpSolver*>(w.solver[mask].get())) dense->Reserve(n, n_eq, n_in);
-      w.x[mask] = Eigen::VectorXd::Zero(n);
+      if (auto* dense = dynamic_cast<DenseQpSolver*>(w.solver[mask].get())) dense->Reserve(z.n, z.n_eq, z.n_in);
+      w.x[mask] = Eigen::VectorXd::Zero(z.n);
     }
     return w;
   });
@@ -47,9 +56,12 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
     return;
   }
   const int ns = Count(mask), nsw = 2 - ns;
-  const int iF = 0, iQ = 3 * ns, iE = iQ + 12, iH = iE + 3 * ns;
+  const bool slack = ControllerReferencePath();
+  const int iF = 0, iQ = 3 * ns, iE = iQ + 12, iH = iE + (slack ? 3 * ns : 0);
   Work& w = ctx.scratch(work_);
   QpProblem& qp = w.problem[mask];
+  const QpSizes z = Sizes(mask, slack);
+  if (qp.num_variables() != z.n) qp.Resize(z.n, z.n_eq, z.n_in);  // only when the path is switched
   const Matrix12d M = m.mass_matrix();
   const Vector12d h = m.bias_forces();
   // Stacked stance Jacobian (rows of stance feet) and the planned forces.
@@ -70,18 +82,30 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
   const Eigen::Matrix<double, 6, 6> HF = JfT.transpose() * config_.w1.asDiagonal() * JfT +
                                          config_.w_force * Eigen::Matrix<double, 6, 6>::Identity();
   qp.H.block(iF, iF, 3 * ns, 3 * ns) = HF.topLeftCorner(3 * ns, 3 * ns);
-  qp.H.block(iQ, iQ, 12, 12).diagonal() = config_.w2;
-  qp.H.block(iE, iE, 3 * ns, 3 * ns).diagonal().setConstant(config_.w_eps);
   if (nsw > 0) qp.H.block(iH, iH, 3 * nsw, 3 * nsw).diagonal().setConstant(config_.w_eta);
+  // Stance slack eps = J_st q_ddot + J_st_dot v = J_st dq_ddot + c, c = J_st q_ddot^d + J_st_dot v.
+  const Vector6d c = Jst * qdd_d + Jdv;  // rows beyond 3 ns are zero
+  if (slack) {
+    qp.H.block(iQ, iQ, 12, 12).diagonal() = config_.w2;
+    qp.H.block(iE, iE, 3 * ns, 3 * ns).diagonal().setConstant(config_.w_eps);
+  } else {
+    // Eliminated: 1/2 w_eps |J_st dq_ddot + c|^2 adds w_eps J_st' J_st to H and w_eps J_st' c to g.
+    Matrix12d HQ = config_.w_eps * (Jst.transpose() * Jst);
+    HQ.diagonal() += config_.w2;
+    qp.H.block(iQ, iQ, 12, 12) = HQ;
+    qp.g.segment<12>(iQ) = config_.w_eps * (Jst.transpose() * c);
+  }
 
-  // Equalities: floating-base dynamics, then the stance-foot acceleration slacks.
+  // Equalities: floating-base dynamics, then (reference path) the stance-foot slacks.
   qp.A_eq.setZero();
   qp.A_eq.block(0, iQ, 6, 12) = M.topRows<6>();
   qp.A_eq.block(0, iF, 6, 3 * ns) = -JfT.leftCols(3 * ns);
   qp.b_eq.head<6>() = JfT.leftCols(3 * ns) * Fstar.head(3 * ns) - h.head<6>() - M.topRows<6>() * qdd_d;
-  qp.A_eq.block(6, iQ, 3 * ns, 12) = Jst.topRows(3 * ns);
-  qp.A_eq.block(6, iE, 3 * ns, 3 * ns).diagonal().setConstant(-1.0);
-  qp.b_eq.segment(6, 3 * ns) = -(Jst.topRows(3 * ns) * qdd_d + Jdv.head(3 * ns));
+  if (slack) {
+    qp.A_eq.block(6, iQ, 3 * ns, 12) = Jst.topRows(3 * ns);
+    qp.A_eq.block(6, iE, 3 * ns, 3 * ns).diagonal().setConstant(-1.0);
+    qp.b_eq.segment(6, 3 * ns) = -c.head(3 * ns);
+  }
 
   // Inequalities: friction pyramid on F* + dF per stance foot, swing slacks per swing foot.
   qp.A_in.setZero();

@@ -11,10 +11,15 @@
 // S_f J_st' (F* - F) = -S_f J_st' dF, i.e. [moment about the torso origin; force] in v order
 // (the same wrench as eq. 29's up to the change of reference point; w1 weighs it per row).
 // Then tau^cmd = S_j (M q_ddot + h - J_st' F): the joint rows of eq. 1.
-// The QP has 12 + 6 n_st + 3 n_sw variables (24 in double support, 21 in single), 6 + 3 n_st
-// equalities and 5 n_st + 6 n_sw inequality rows; one preallocated problem per contact set, solved
-// by the dense active-set solver (or any QpSolver). A failed solve keeps the last good tau^cmd
-// and counts the failure; tau^cmd is never NaN.
+// The stance slack is eliminated: with c = J_st q_ddot^d + J_st_dot v, eps = J_st dq_ddot + c,
+// so ||eps||^2_W3 adds w_eps J_st' J_st to the dq_ddot block of the Hessian and w_eps J_st' c to
+// the gradient (the same minimizer as with eps as variables and its equality rows).
+// Variables x = [dF (3 n_st), dq_ddot (12), eta (3 n_sw)]: 18 in double and in single support;
+// 6 equalities and 5 n_st + 6 n_sw inequality rows; one preallocated problem per contact set,
+// solved by the dense active-set solver (or any QpSolver). A failed solve keeps the last good
+// tau^cmd and counts the failure; tau^cmd is never NaN. With the reference path on
+// (reference_path.h) eps stays in x after dq_ddot, with its 3 n_st equality rows (24/21
+// variables, the formulation before issue 18).
 //
 // Ports: inputs model ModelView, gait GaitState, plan ContactPlan (F*), qdd Vector<12>
 //        (q_ddot^d); output command JointCommand (tau^cmd, N m; failures).

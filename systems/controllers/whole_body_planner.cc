@@ -1,5 +1,6 @@
 #include "systems/controllers/whole_body_planner.h"
 
+#include "systems/controllers/task_hierarchy.h"
 #include "systems/controllers/trunk_planner.h"
 
 namespace braver {
@@ -68,19 +69,7 @@ void WholeBodyPlanner::CalcQdd(const Context& ctx, Vector12d* out) const {
   const int n = FillTasks(m, ctx.input(gait_), ctx.input(body_), ctx.input(swing_), gains_, tasks);
   const Matrix12d M = m.mass_matrix();
   const Matrix12d Minv = M.llt().solve(Matrix12d::Identity());
-  Vector12d qdd = Vector12d::Zero();
-  Matrix12d N = Matrix12d::Identity();
-  TaskInverse Jinv;
-  for (int i = 0; i < n; ++i) {
-    const Task& t = tasks[i];
-    if (t.J.rows() == 0) continue;
-    const TaskJacobian Jpre = t.J * N;
-    DynamicallyConsistentInverse(Jpre, Minv, gains_.damping, &Jinv);
-    const TaskVector rhs = (i == 0 ? TaskVector(-t.Jdot_v) : TaskVector(t.xdd - t.Jdot_v)) - t.J * qdd;
-    qdd += Jinv * rhs;
-    TruncatedDynamicallyConsistentInverse(Jpre, Minv, 1e-9, &Jinv);  // exact projector for N
-    N = N * (Matrix12d::Identity() - Jinv * Jpre);
-  }
+  const Vector12d qdd = TaskHierarchy::Accelerations(tasks, n, Minv, gains_.damping);
   *out = qdd;
 }
 

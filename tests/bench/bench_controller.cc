@@ -1,7 +1,13 @@
 // The walking controller's cost (issue 4):
 //   BM_ControllerTick: one 500 Hz controller tick (robot model, gait, foot placement, swing,
 //     trunk planner QP, whole-body planner, KinWBC, torque QP, joint feedback) on states recorded
-//     from a walking run; counters median_us and p99_us over all ticks timed.
+//     from a walking run; counters median_us and p99_us over all ticks timed (wall clock), and
+//     median_cpu_us, p99_cpu_us (this thread's CPU time: what a loaded machine leaves of it).
+//   BM_ControllerTickRatio: the same ticks on two controllers stepped alternately, one on the
+//     fixed-size task algebra and the reduced torque QP (today's path), one on the reference
+//     path of before issue 18 (reference_path.h); counters per path and old_over_new_median|p99
+//     (CPU time). BM_ControllerTick/reference:1 is the old path alone.
+//     Run both on an idle machine: bench_controller --benchmark_filter='ControllerTick'
 //   BM_TorqueQp/dense and /ipopt: the same recorded torque QPs (eq. 29) solved by each backend;
 //     BM_TorqueQpRatio reports ipopt_over_dense measured in one run.
 //   BM_ClosedLoop: realtime_factor of the whole walking loop (plant included), 5 s walks.
@@ -9,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "diagrams/state_replay.h"
@@ -16,6 +23,7 @@
 #include "diagrams/walk_run.h"
 #include "solvers/dense_qp_solver.h"
 #include "solvers/ipopt_qp_solver.h"
+#include "systems/controllers/reference_path.h"
 #include "systems/controllers/torque_qp.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
@@ -49,21 +57,68 @@ double Percentile(std::vector<double> v, double p) {
   return v[static_cast<size_t>(p * (v.size() - 1))];
 }
 
+double ThreadCpuUs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+// Wall and CPU microseconds of one tick of `sim`, advanced to `t`.
+void TimeTick(Simulator& sim, double t, std::vector<double>* wall, std::vector<double>* cpu) {
+  const auto a = std::chrono::steady_clock::now();
+  const double c = ThreadCpuUs();
+  sim.AdvanceTo(t);
+  cpu->push_back(ThreadCpuUs() - c);
+  wall->push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+}
+
 void BM_ControllerTick(benchmark::State& state) {
+  SetControllerReferencePath(state.range(0) != 0);
   Replay r = BuildReplay();
   Simulator sim(*r.diagram);
   sim.AdvanceTo(1.0);  // warm-up
-  std::vector<double> us;
+  std::vector<double> us, cpu;
   us.reserve(1 << 20);
+  cpu.reserve(1 << 20);
   double t = sim.time();
   for (auto _ : state) {
     t += 2e-3;
-    const auto a = std::chrono::steady_clock::now();
-    sim.AdvanceTo(t);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - a).count());
+    TimeTick(sim, t, &us, &cpu);
   }
+  SetControllerReferencePath(false);
+  state.SetLabel(state.range(0) ? "reference (before)" : "fixed-size (now)");
   state.counters["median_us"] = Percentile(us, 0.5);
   state.counters["p99_us"] = Percentile(us, 0.99);
+  state.counters["median_cpu_us"] = Percentile(cpu, 0.5);
+  state.counters["p99_cpu_us"] = Percentile(cpu, 0.99);
+}
+
+void BM_ControllerTickRatio(benchmark::State& state) {
+  Replay now = BuildReplay(), before = BuildReplay();
+  Simulator sim_now(*now.diagram);
+  sim_now.AdvanceTo(1.0);
+  SetControllerReferencePath(true);  // the old torque QP's sizes, from the context's creation
+  Simulator sim_before(*before.diagram);
+  sim_before.AdvanceTo(1.0);
+  std::vector<double> wall[2], cpu[2];
+  double t = sim_now.time();
+  for (auto _ : state) {
+    t += 2e-3;
+    SetControllerReferencePath(false);
+    TimeTick(sim_now, t, &wall[0], &cpu[0]);
+    SetControllerReferencePath(true);
+    TimeTick(sim_before, t, &wall[1], &cpu[1]);
+  }
+  SetControllerReferencePath(false);
+  const char* name[2] = {"now", "before"};
+  for (int k = 0; k < 2; ++k) {
+    state.counters[std::string(name[k]) + "_median_us"] = Percentile(wall[k], 0.5);
+    state.counters[std::string(name[k]) + "_p99_us"] = Percentile(wall[k], 0.99);
+    state.counters[std::string(name[k]) + "_median_cpu_us"] = Percentile(cpu[k], 0.5);
+    state.counters[std::string(name[k]) + "_p99_cpu_us"] = Percentile(cpu[k], 0.99);
+  }
+  state.counters["old_over_new_median"] = Percentile(cpu[1], 0.5) / Percentile(cpu[0], 0.5);
+  state.counters["old_over_new_p99"] = Percentile(cpu[1], 0.99) / Percentile(cpu[0], 0.99);
 }
 
 // Torque QPs recorded from the controller running on the walking states.
@@ -138,9 +193,11 @@ void BM_ClosedLoop(benchmark::State& state) {
 
 using braver::BM_ClosedLoop;
 using braver::BM_ControllerTick;
+using braver::BM_ControllerTickRatio;
 using braver::BM_TorqueQp;
 using braver::BM_TorqueQpRatio;
-BENCHMARK(BM_ControllerTick)->Iterations(2500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerTick)->ArgName("reference")->Arg(0)->Arg(1)->Iterations(2500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerTickRatio)->Iterations(2500)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TorqueQp, dense, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, true)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_TorqueQpRatio)->Iterations(1)->Unit(benchmark::kMillisecond);

@@ -1,5 +1,7 @@
 #include "systems/controllers/torque_qp.h"
 
+#include "systems/controllers/reference_path.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -7,6 +9,7 @@
 #include <memory>
 
 #include "solvers/dense_qp_solver.h"
+#include "systems/controllers/reference_path.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
 #include "tests/controllers/controller_test_util.h"
@@ -33,7 +36,7 @@ struct SpyLog {
 
 // The real dense solver, observed: records each solution so that the test can rebuild
 // q_ddot = q_ddot^d + dq_ddot and F = F* + dF from the documented layout
-// x = [dF (3 n_st), dq_ddot (12), eps (3 n_st), eta (3 n_sw)].
+// x = [dF (3 n_st), dq_ddot (12), eta (3 n_sw)] (eps = J_st q_ddot + J_st_dot v is eliminated).
 class SpySolver final : public QpSolver {
  public:
   explicit SpySolver(SpyLog* log) : log_(log) {}
@@ -152,17 +155,15 @@ void CheckDynamics(const Harness& h, const char* what) {
   const int ns = h.Stance(&J, &Jdv, &Fstar);
   const int nsw = 2 - ns;
   const VectorXd& x = h.log.x;
-  ASSERT_EQ(x.size(), 12 + 6 * ns + 3 * nsw) << what;
+  ASSERT_EQ(x.size(), 12 + 3 * ns + 3 * nsw) << what;
   const VectorXd F = Fstar + x.head(3 * ns);
   const Vector12d qdd = h.qdd + x.segment(3 * ns, 12);
-  const VectorXd eps = x.segment(3 * ns + 12, 3 * ns);
   const MatrixXd M = h.model.mass_matrix();
   const VectorXd gen = M * qdd + h.model.bias_forces() - J.transpose() * F;
   const double scale = (M * qdd).norm() + h.model.bias_forces().norm() + F.norm();
   EXPECT_LT(gen.head(6).norm(), 1e-8 * scale) << what << ": floating-base rows " << gen.head(6).transpose();
   EXPECT_LT((gen.tail(6) - h.Command().tau).norm(), 1e-8 * scale)
       << what << ": tau " << h.Command().tau.transpose() << " vs " << gen.tail(6).transpose();
-  EXPECT_LT((eps - (J * qdd + Jdv)).norm(), 1e-8 * (1.0 + eps.norm())) << what << ": eps";
   for (int k = 0; k < ns; ++k) {
     const Vector3d f = F.segment<3>(3 * k);
     const double tol = 1e-7 * (1.0 + f.norm());
@@ -213,6 +214,37 @@ TEST(TorqueQp, FloatingBaseRowsHoldExactly) {
     EXPECT_EQ(h.Command().qp_failures, 0);
     EXPECT_GT(h.log.x.norm(), 1e-3);  // something had to change
     CheckDynamics(h, swing < 0 ? "double support" : "single support");
+  }
+}
+
+// The eliminated stance slack gives the minimizer of the formulation with eps as variables and
+// its equality rows (the reference path, reference_path.h): the same dF, dq_ddot, eta and tau.
+TEST(TorqueQp, EliminatedSlackMatchesTheSlackFormulation) {
+  for (int swing : {-1, kLeft, kRight}) {
+    VectorXd x[2];
+    Vector6d tau[2];
+    for (int reference = 0; reference < 2; ++reference) {
+      SetControllerReferencePath(reference == 1);
+      Harness h(WalkingState());
+      if (swing >= 0) h.gait = SingleSupport(swing);
+      h.plan.forces << 30.0, 0.0, 40.0, -10.0, 35.0, 45.0;  // partly outside the pyramid
+      if (swing >= 0) h.plan.forces.segment<3>(3 * swing).setZero();
+      h.qdd.setZero();
+      h.qdd(2) = 1.0;
+      h.qdd(8) = -3.0;  // stance feet would accelerate: eps matters
+      tau[reference] = h.Step().tau;
+      EXPECT_EQ(h.Command().qp_failures, 0);
+      x[reference] = h.log.x;
+    }
+    SetControllerReferencePath(false);
+    const int ns = swing < 0 ? 2 : 1, nsw = 2 - ns;
+    ASSERT_EQ(x[0].size(), 12 + 3 * ns + 3 * nsw);
+    ASSERT_EQ(x[1].size(), 12 + 6 * ns + 3 * nsw);
+    const double scale = 1.0 + x[1].norm();
+    EXPECT_LT((x[0].head(3 * ns + 12) - x[1].head(3 * ns + 12)).norm(), 1e-7 * scale) << "swing " << swing;
+    EXPECT_LT((x[0].tail(3 * nsw) - x[1].tail(3 * nsw)).norm(), 1e-7 * scale) << "swing " << swing;
+    EXPECT_LT((tau[0] - tau[1]).norm(), 1e-7 * (1.0 + tau[1].norm())) << tau[0].transpose() << " vs " << tau[1].transpose();
+    EXPECT_GT(x[1].segment(3 * ns + 12, 3 * ns).norm(), 1e-3) << "the slack must be active for the test to mean something";
   }
 }
 
