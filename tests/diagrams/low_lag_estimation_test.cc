@@ -177,7 +177,7 @@ TEST(LowLagEstimation, ThePapersGyroNoise) {
 // push_recovery.h). With the default foot_placement.k_ext = 1 the foot placement shifts its
 // targets by f_ext z0 / (m g), the equilibrium under a sustained force: fed a 0.1 s push at its
 // full size, that shift throws the feet. Both survive 30 N forward and lateral pushes, and the
-// low-lag estimate recovers sooner (measured 0.76 s against 1.20 s forward, 0.04 s against
+// low-lag estimate recovers sooner (measured 0.79 s against 1.20 s forward, 0.04 s against
 // 0.42 s lateral); from 40 N forward and 50 N lateral the low-lag one falls where the proposed
 // one (whose moving average shows a 40 N push as 10 N spread over 0.4 s) recovers. With the
 // paper's trunk-only compensation (k_ext = 0) both recover from 75 N forward and 65 N lateral.
