@@ -15,6 +15,7 @@ import { runActions } from './test_hook.js';
 import * as THREE from 'three';
 
 captureErrors();
+const PLOT_CURSOR_MS = 100;  // the plots' cursors move at most 10 times a second while playing
 const RUN_SPACING_M = 0.6;  // display offset along world +y (left) between the robots of compared runs
 
 function showProblems(lines, fatal) {
@@ -60,9 +61,9 @@ async function main() {
     document.getElementById('runs').textContent = `robots shifted along world y (left) by ${RUN_SPACING_M} m per run: ` + runs.map((r, i) => `${r.name} +${(i * RUN_SPACING_M).toFixed(1)} m`).join(', ');
 
   const legend = document.getElementById('legend');
-  legend.innerHTML = scenes[0].legend().map((l) => `<div><span style="background:${l.color}"></span>${l.label}</div>`).join('');
+  legend.innerHTML = scenes[0].legend().map((l) => (l.color ? `<div><span style="background:${l.color}"></span>${l.label}</div>` : `<div class="note">${l.label}</div>`)).join('');
 
-  let dirty = true;
+  let dirty = true, lastCursorMs = -Infinity;
   const plots = new Plots(document.getElementById('plots'), document.getElementById('picker'), runs, (t) => timeline.seek(t));
   phase('plots_ms');
   const follow = new THREE.Vector3();
@@ -72,7 +73,10 @@ async function main() {
       for (const s of scenes) { s.update(t); follow.add(s.torsoPosition()); }
       follow.divideScalar(scenes.length);
       stage.followTarget(follow);
-      plots.setTime(t);
+      // The plots' cursors: at once when paused or seeking, at most every PLOT_CURSOR_MS while
+      // playing (each move re-composites the side bar; a software renderer's frames halved with it).
+      const now = performance.now();
+      if (!timeline.playing || now - lastCursorMs >= PLOT_CURSOR_MS) { plots.setTime(t); lastCursorMs = now; }
       dirty = true;
     });
   window.braverReplay = { stage, scenes, timeline, plots, runs };  // for the console and the benchmark
@@ -133,10 +137,14 @@ async function main() {
       ++frames;
     }
     if (result.load_ms === undefined) {
+      // first_frame_ms: the first frame's callback, the scene rendered (what load_ms was before the
+      // plots were drawn lazily); load_ms: the next frame once the panels in view are drawn too.
+      if (result.first_frame_ms === undefined) result.first_frame_ms = performance.now();
       if (!plots.settled) { requestAnimationFrame(frame); return; }  // the panels in view are drawn first
       result.load_ms = performance.now();
       result.plots = plots.describe();
       phases.first_render_ms = renderMs;
+      phases.plots_in_view_ms = plots.drawMs;
       writeCheck(result);
       if (benchSeconds > 0) timeline.toggle();  // 1 s of warm-up (shaders compile as arrows appear), then counted
       if (options.act) {

@@ -33,6 +33,7 @@ export class Plots {
     this.runs = runs;
     this.onSeek = onSeek;
     this.panels = [];
+    this.drawMs = 0;  // time spent creating panels' uPlots (ms)
     // settled: the observer's first report came (the panels then in view are drawn).
     this.settled = typeof IntersectionObserver !== 'function';
     this.observer = this.settled ? null : new IntersectionObserver((entries) => {
@@ -84,6 +85,7 @@ export class Plots {
   // Creates the panel's uPlot (once).
   draw(panel) {
     if (!panel || panel.plot) return;
+    const start = performance.now();
     if (this.observer) this.observer.unobserve(panel.div);
     const { title, unit, d, div } = panel;
     const width = Math.max(320, this.root.clientWidth - 8);
@@ -104,6 +106,7 @@ export class Plots {
     panel.line = line;
     panel.d = null;
     if (this.t !== undefined) this.placeCursor(panel);
+    this.drawMs += performance.now() - start;
   }
 
   placeCursor(p) {

@@ -16,14 +16,14 @@ export class PropsView {
     this.cart = null; this.box = null;
     this.end = new THREE.Vector3(); this.tie = new THREE.Vector3();  // scratch (update allocates nothing)
     if (run.has('cart_x') && run.has('cart_y') && run.has('cart_z')) {
-      this.cart = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.2, 0.15), new THREE.MeshStandardMaterial({ color: 0x7a5a3a }));
+      this.cart = new THREE.Mesh(new THREE.BoxGeometry(0.3, 0.2, 0.15), new THREE.MeshLambertMaterial({ color: 0x7a5a3a }));
       this.cart.castShadow = true;
       const geo = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]);
       this.rope = new THREE.Line(geo, new THREE.LineBasicMaterial({ color: 0x444444 }));
       scene.add(this.cart, this.rope);
     }
     if (run.has('box_attached')) {
-      this.box = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.12, 0.12), new THREE.MeshStandardMaterial({ color: 0xc9a227 }));
+      this.box = new THREE.Mesh(new THREE.BoxGeometry(0.12, 0.12, 0.12), new THREE.MeshLambertMaterial({ color: 0xc9a227 }));
       this.box.castShadow = true;
       this.box.visible = false;
       scene.add(this.box);

@@ -22,11 +22,13 @@ export class RobotView {
     this.torsoCom = this.parseTorsoCom(urdfText);
   }
 
+  // Lambert materials (diffuse): in a software renderer the physically based MeshStandardMaterial's
+  // shader compile held the first frame for seconds.
   styleMeshes() {
     const rootLink = this.robot;
-    const body = new THREE.MeshStandardMaterial({ color: ROBOT_COLORS.body, roughness: 0.6 });
-    const legs = new THREE.MeshStandardMaterial({ color: ROBOT_COLORS.legs, roughness: 0.6 });
-    const feet = new THREE.MeshStandardMaterial({ color: ROBOT_COLORS.feet, roughness: 0.5 });
+    const body = new THREE.MeshLambertMaterial({ color: ROBOT_COLORS.body });
+    const legs = new THREE.MeshLambertMaterial({ color: ROBOT_COLORS.legs });
+    const feet = new THREE.MeshLambertMaterial({ color: ROBOT_COLORS.feet });
     const linksWithVisual = new Set();
     this.robot.traverse((o) => { if (o.isURDFVisual && o.parent) linksWithVisual.add(o.parent); });
     this.robot.traverse((o) => {

@@ -133,11 +133,18 @@ export class RunScene {
 
   torsoPosition() { return this.robot.robot.position; }
 
+  // The legend: one line per source of the external wrench (its force and torque share its
+  // colour), a line saying how force and torque are drawn, then the contact forces and CoMs.
+  // color null: a line of text without a swatch.
   legend() {
-    return this.external.map((e) => ({ label: e.arrow.label, color: cssColor(e.arrow.color) }))
-      .concat(this.torques.map((e) => ({ label: `${e.arrow.label} (double head, ${TORQUE_ANCHOR_M} m above the CoM)`, color: cssColor(e.arrow.color) })))
-      .concat([{ label: 'true GRF', color: cssColor(0xe08a00) }, { label: 'estimated GRF', color: cssColor(0x5a5a5a) },
-        { label: this.run.has('com_x') ? 'CoM' : 'torso CoM', color: '#111111' }, { label: 'desired CoM', color: '#00a0a0' }]);
+    const wrench = this.external.map((e) => ({ label: e.name === 'true' ? 'true external force / torque' : `${e.name} estimate`, color: cssColor(e.arrow.color) }));
+    const how = this.external.length === 0 ? [] : [{
+      label: `force: at the CoM, ${EXT_M_PER_N * 100} cm/N` + (this.torques.length
+        ? `; torque: double head, ${TORQUE_ANCHOR_M} m above the CoM, ${TORQUE_M_PER_NM * 100} cm/(N m)` : ''),
+      color: null,
+    }];
+    return wrench.concat(how, [{ label: `true GRF (${GRF_M_PER_N * 1000} mm/N)`, color: cssColor(0xe08a00) }, { label: 'estimated GRF', color: cssColor(0x5a5a5a) },
+      { label: this.run.has('com_x') ? 'CoM' : 'torso CoM', color: '#111111' }, { label: 'desired CoM', color: '#00a0a0' }]);
   }
 
   // The external-force arrows now on screen: [{name, newtons}] (for the self-check).

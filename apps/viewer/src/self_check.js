@@ -1,9 +1,11 @@
 // The page's self-check, written as JSON into <pre id="braver-check"> for browser tests
 // (chromium --dump-dom) and benchmarks. It reports: per run the rows parsed, the columns, the
 // URDF's moving joints as loaded, the missing expected columns and the observers; WebGL; every
-// console error and uncaught exception since the bundle started; the load time (ms from
-// navigation start to the first rendered frame); and, for each time in the URL's
-// "#check=t1,t2,..." (s), the row shown and the pose read back from the scene objects.
+// console error and uncaught exception since the bundle started; the load time (load_ms, ms from
+// navigation start to the frame after the scene's first frame and the plot panels in view drawn;
+// first_frame_ms, to the scene's first frame) and its phases; for each time in the URL's
+// "#check=t1,t2,..." (s), the row shown, the pose read back from the scene objects and every
+// arrow's vector; the "#act=" test steps' states (test_hook.js); "#bench=S": frames/s playing.
 const errors = [];
 
 export function captureErrors() {

@@ -61,7 +61,10 @@ export class Stage {
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
     this.sun.position.set(1.5, -1.0, 3.0);
     this.sun.castShadow = true;
-    this.sun.shadow.mapSize.set(1024, 1024);
+    // 3 m x 3 m of shadow: 3 mm (1024 texels) per texel, 6 mm (512) in a software renderer, where
+    // the shadow pass (cleared and drawn every frame) cost half the frame rate at 1024.
+    const shadowTexels = this.software ? 512 : 1024;
+    this.sun.shadow.mapSize.set(shadowTexels, shadowTexels);
     const s = this.sun.shadow.camera;
     s.left = -1.5; s.right = 1.5; s.top = 1.5; s.bottom = -1.5; s.near = 0.1; s.far = 10;
     this.scene.add(this.sun, this.sun.target);

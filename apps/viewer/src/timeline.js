@@ -79,6 +79,7 @@ export class Timeline {
     if (this.playing && this.t >= this.t1) this.t = this.t0;
     this.play.innerHTML = this.playing ? '&#10074;&#10074; pause' : '&#9654; play';
     this.last = null;
+    if (!this.playing) this.seek(this.t);  // what lags while playing (the plots' cursors) catches up
   }
 
   seek(t) {
