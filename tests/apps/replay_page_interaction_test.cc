@@ -14,10 +14,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "apps/app.h"
 #include "apps/log_table.h"
 #include "systems/framework/data_path.h"
 #include "tests/apps/headless_chromium.h"
+#include "tests/apps/run_braver.h"
 
 namespace braver {
 namespace {
@@ -25,12 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_chromium;
 
-int RunBraver(std::vector<std::string> args) {
-  args.insert(args.begin(), "braver");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
+int RunBraver(const std::vector<std::string>& args) {
   testing::internal::CaptureStdout();
-  const int rc = RunApp(static_cast<int>(argv.size()), argv.data());
+  const int rc = app_testing::RunBraver(args);
   testing::internal::GetCapturedStdout();
   return rc;
 }
