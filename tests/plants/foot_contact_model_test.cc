@@ -90,5 +90,41 @@ TEST(FootContactModelTest, PotentialEnergyIsTheIntegralOfTheElasticForces) {
   EXPECT_NEAR(-dedz, fz, 1e-5 * fz);
 }
 
+// On a 3 deg slope rising along +x: a sphere whose centre is d below R along the normal from the
+// plane gets the Hertz force k d^1.5 along the normal n, acting at centre - R n; held by
+// friction, the force balances gravity's downhill pull only with the tangential anchor.
+TEST(FootContactModelTest, OnASlopeTheNormalForceIsAlongTheSlopeNormal) {
+  TerrainConfig tc;
+  Terrain::ParseSlope("up:3", &tc);
+  const Terrain terrain(tc);
+  const FootContactModel m(Config(), kR, terrain);
+  const Eigen::Vector3d n = terrain.normal();
+  const double d = 1e-3, k = 4.0 / 3.0 * 1e7 * std::sqrt(kR);
+  const Eigen::Vector3d on_plane(0.5, 0.1, terrain.HeightAt(0.5, 0.1));
+  const Eigen::Vector3d centre = on_plane + (kR - d) * n;
+  const FootContact c = m.Calc(centre, Eigen::Vector3d::Zero(), m.RestAnchor(centre));
+  ASSERT_TRUE(c.active);
+  EXPECT_NEAR(c.penetration, d, 1e-12);
+  EXPECT_LT((c.force - k * std::pow(d, 1.5) * n).norm(), 1e-9) << c.force.transpose();
+  EXPECT_LT((c.point - (centre - kR * n)).norm(), 1e-15);
+  // The sphere just above the plane along the normal: no force.
+  EXPECT_FALSE(m.Calc(on_plane + (kR + 1e-6) * n, Eigen::Vector3d::Zero(), m.RestAnchor(centre)).active);
+  // A stretch along the slope's x gives a tangential force along -G x, perpendicular to n.
+  const Eigen::Vector3d gx = terrain.ground_to_world().col(0);
+  const FootContact t = m.Calc(centre + 1e-4 * gx, Eigen::Vector3d::Zero(), m.RestAnchor(centre));
+  const Eigen::Vector3d tangential = t.force - t.force.dot(n) * n;
+  EXPECT_LT((tangential + 2e4 * 1e-4 * gx).norm(), 1e-9);
+}
+
+// A 1 cm step at x = 0.3: past the edge the ground is 1 cm higher, before it unchanged.
+TEST(FootContactModelTest, AStepRaisesTheGroundPastItsEdge) {
+  TerrainConfig tc;
+  tc.steps = {{0.3, 0.01}};
+  const FootContactModel m(Config(), kR, Terrain(tc));
+  const double d = 1e-3, k = 4.0 / 3.0 * 1e7 * std::sqrt(kR);
+  EXPECT_NEAR(m.Calc({0.35, 0, 0.01 + kR - d}, Eigen::Vector3d::Zero(), {0.35, 0}).force.z(), k * std::pow(d, 1.5), 1e-9);
+  EXPECT_FALSE(m.Calc({0.25, 0, 0.01 + kR - d}, Eigen::Vector3d::Zero(), {0.25, 0}).active);
+}
+
 }  // namespace
 }  // namespace braver

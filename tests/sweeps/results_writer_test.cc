@@ -98,5 +98,36 @@ TEST(ResultsWriter, ASummaryFieldNamedLikeAnAxisGetsItsOwnColumn) {
   EXPECT_EQ(row, "0," + p.id + ",mujoco,ok,0,recorded,false,0.5,runs/" + p.id + ",");
 }
 
+// With table columns, results.md shows those summary fields per point (numbers to 4 digits,
+// '|' in text replaced so the table holds) for every point.
+TEST(ResultsWriter, TableColumnsShowSummaryFieldsInResultsMd) {
+  const std::string dir = testing::TempDir() + "/results_writer_table";
+  std::filesystem::remove_all(dir);
+  SweepPlan plan;
+  plan.scenario = "walk";
+  plan.axis_names = {"fault"};
+  plan.table_columns = {"reason", "drift_x_m", "missing"};
+  std::vector<std::optional<PointOutcome>> outcomes;
+  for (int i = 0; i < 60; ++i) {
+    SweepPoint p;
+    p.index = i;
+    p.axis_values = {{"fault", "f" + std::to_string(i)}};
+    p.args = {"run", "walk", std::to_string(i)};
+    p.Seal();
+    std::filesystem::create_directories(dir + "/runs/" + p.id);
+    std::ofstream(dir + "/runs/" + p.id + "/summary.json") << "{\"reason\": \"a|b\", \"drift_x_m\": 0.0123456789}";
+    PointOutcome o;
+    o.key = p.key;
+    o.exit_status = 0;
+    outcomes.push_back(o);
+    plan.points.push_back(p);
+  }
+  ResultsWriter::Write(dir, plan, outcomes);
+  const std::string md = Read(dir + "/results.md");
+  EXPECT_THAT(md, testing::HasSubstr("| point | fault | status | reason | drift_x_m | missing | wall s | run |"));
+  EXPECT_THAT(md, testing::HasSubstr("| 59 | f59 | ok | a/b | 0.01235 |  |"));  // all 60 rows
+  EXPECT_THAT(md, testing::Not(testing::HasSubstr("more rows")));
+}
+
 }  // namespace
 }  // namespace braver

@@ -92,6 +92,25 @@ TEST(SweepFile, ConfigAxesBecomePointConfigAndTakeTheFixedConfigAsBase) {
   EXPECT_EQ(v.points[1].config[0].second, "[0, 0, 400]");  // a list value, written as YAML
 }
 
+// A cases axis: each named case adds its own flags (none for ""); `table` lists summary fields.
+TEST(SweepFile, CasesAxesAddEachCasesFlagsAndTableNamesSummaryFields) {
+  const SweepPlan p = SweepFile::Parse(
+      "scenario: walk\naxes:\n  - name: fault\n    cases: {nominal: \"\", slip: \"--friction 0.5\", both: \"--friction 0.35 --slope up:3\"}\n"
+      "  - {flag: --speed, values: [0.05, 0.3]}\ntable: [reason, drift_x_m]\n",
+      "t.yaml");
+  EXPECT_THAT(p.axis_names, ElementsAre("fault", "speed"));
+  EXPECT_THAT(p.table_columns, ElementsAre("reason", "drift_x_m"));
+  ASSERT_EQ(p.points.size(), 6u);
+  EXPECT_THAT(p.points[0].args, ElementsAre("run", "walk", "--speed", "0.05"));
+  EXPECT_THAT(p.points[3].args, ElementsAre("run", "walk", "--friction", "0.5", "--speed", "0.3"));
+  EXPECT_THAT(p.points[5].args, ElementsAre("run", "walk", "--friction", "0.35", "--slope", "up:3", "--speed", "0.3"));
+  EXPECT_EQ(p.points[4].axis_values[0].second, "both");
+  EXPECT_THAT(ErrorOf("scenario: walk\naxes:\n  - {name: f, cases: {a: \"0.5\"}}\n"), HasSubstr("must start with a flag"));
+  EXPECT_THAT(ErrorOf("scenario: walk\naxes:\n  - {name: f, cases: [a]}\n"), HasSubstr("cases must be a map"));
+  EXPECT_THAT(ErrorOf("scenario: walk\naxes:\n  - {name: f, cases: {a: \"--out x\"}}\n"), HasSubstr("set by the sweep"));
+  EXPECT_THAT(ErrorOf("scenario: walk\ntable: reason\n"), HasSubstr("table must be a list"));
+}
+
 TEST(SweepFile, StructuralErrorsNameTheFileLineAndEntry) {
   EXPECT_THAT(ErrorOf("scenario: walk\naxes:\n  - {flag: --speed, valuez: [1]}\n"),
               HasSubstr("sweep file t.yaml, line 3: axes[0]: unknown key 'valuez'"));
