@@ -40,13 +40,14 @@ void MahonyFilter::Update(Context& ctx) const {
     ++e.bad_samples;
     return;
   }
-  if (!e.initialized) {
+  const double T = config_.period_s, norm = s.specific_force.norm();
+  const bool gravity_seen = std::abs(norm - config_.gravity) <= config_.accel_gate * config_.gravity;
+  if (!e.initialized && gravity_seen) {  // never from a near-zero f (a robot dropped onto its feet)
     e.rotation = AttitudeFromAccel(s.specific_force);
     e.initialized = true;
   }
-  const double T = config_.period_s, norm = s.specific_force.norm();
   Eigen::Vector3d err = Eigen::Vector3d::Zero();
-  if (std::abs(norm - config_.gravity) <= config_.accel_gate * config_.gravity) {
+  if (gravity_seen) {
     const Eigen::Vector3d v = e.rotation.transpose().col(2);  // R^' e_z
     err = (s.specific_force / norm).cross(v);
   }
@@ -63,13 +64,7 @@ void MahonyFilter::CalcImu(const Context& ctx, ImuSample* out) const {
   const Estimate& e = ctx.state(est_);
   out->specific_force = s.specific_force;
   out->angular_rate = s.angular_rate;
-  if (e.initialized) {
-    out->rotation = e.rotation;
-  } else if (s.specific_force.allFinite() && s.specific_force.norm() > 0.0) {
-    out->rotation = AttitudeFromAccel(s.specific_force);
-  } else {
-    out->rotation = Eigen::Matrix3d::Identity();
-  }
+  out->rotation = e.rotation;
 }
 
 void MahonyFilter::CalcHealth(const Context& ctx, EstimatorHealth* out) const {

@@ -14,8 +14,9 @@
 // For a small tilt error the correction decays as exp(-k_P t); a constant gyro bias b leaves a
 // steady tilt error b / k_P with k_I = 0 and none with k_I > 0 (b^ -> b on the horizontal axes).
 // Yaw is not observed (the accelerometer sees gravity only): it follows the integrated gyro.
-// Initialization: at the first finite sample R^ = the roll and pitch of f (yaw 0), b^ = 0; before
-// it the output is that same attitude computed from the current sample.
+// Initialization: R^ = I (level), b^ = 0; at the first sample whose |f| passes the gate R^ = the
+// roll and pitch of f (yaw 0). (Not from any f: a robot dropped onto its feet reads f ~ 0 at
+// first, whose direction is noise.) The output at sample k is R^ from the samples before it.
 // A non-finite sample (a lost IMU packet) leaves R^ and b^ unchanged (counted in
 // health.bad_samples, health.valid false); its f and omega pass through as they are.
 //

@@ -38,7 +38,8 @@ TEST(MahonyFilter, InitializesRollAndPitchFromTheAccelerometerWithZeroYaw) {
   MahonyFilter f("att");
   Harness h(f);
   const ImuSample first = h.Step(AtRest(truth));
-  EXPECT_LT((first.rotation - expected).norm(), 1e-12);
+  EXPECT_TRUE(first.rotation.isIdentity(0.0));  // nothing seen yet
+  EXPECT_LT((h.Step(AtRest(truth)).rotation - expected).norm(), 1e-12);
   EXPECT_LT((MahonyFilter::AttitudeFromAccel(AtRest(truth).specific_force) - expected).norm(), 1e-12);
   // f and omega pass through unchanged.
   EXPECT_EQ(first.specific_force, AtRest(truth).specific_force);
@@ -108,6 +109,19 @@ TEST(MahonyFilter, GyroBiasLeavesTiltBOverKpWithoutIntegralAndNoneWithIt) {
   Eigen::Vector3d bias;
   f.output_info(1).calc(h.context(), &bias);
   EXPECT_NEAR(bias.x(), b, 1e-5);
+}
+
+// Free fall (f = 0) and then noise-sized readings are no attitude: the filter stays level until
+// |f| is near g.
+TEST(MahonyFilter, DoesNotInitializeFromANearZeroSpecificForce) {
+  MahonyFilter f("att");
+  Harness h(f);
+  ImuSample falling;
+  falling.specific_force << 1e-3, 2e-3, -1e-3;  // atan2 of these would be a 2 rad roll
+  for (int k = 0; k < 10; ++k) h.Step(falling);
+  const Eigen::Matrix3d rolled = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  EXPECT_TRUE(h.Step(AtRest(rolled)).rotation.isIdentity(0.0));
+  EXPECT_NEAR(Roll(h.Step(AtRest(rolled)).rotation), 0.1, 1e-12);
 }
 
 TEST(MahonyFilter, LostSamplesHoldTheAttitudeAndAreCounted) {

@@ -1,0 +1,190 @@
+// Closed-loop fault injection (issue 13, the robustness matrix): every single fault of
+// diagrams/sweeps/robustness.yaml at 0.05 m/s, on the true and on the estimated state, walks
+// (shortened to 5 s, the faults' windows inside it) and never sends a non-finite or out-of-limit
+// torque (checked on the log), except the rows the controller does not survive yet, whose
+// mechanism is checked instead (KnownLimits: a 2-tick delay against the joint feedback gains,
+// friction 0.35 at the first steps); a 2-tick actuator delay shifts the applied torques by exactly two
+// samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
+// the slope's normal and m g sin(s) up the slope; the controller keeps the nominal model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "diagrams/fault_summary.h"
+#include "diagrams/walk_loop.h"
+#include "diagrams/walk_run.h"
+#include "tests/test_time.h"
+
+namespace braver {
+namespace {
+
+struct Fault {
+  std::string name;
+  std::function<void(WalkOptions*)> apply;
+};
+
+// The single faults of robustness.yaml (the same values), as WalkOptions; the windows start at
+// 2 s here (4 s in the 20 s sweep) so that a short walk contains them.
+std::vector<Fault> SingleFaults() {
+  return {
+      {"torso_mass_m20", [](WalkOptions* o) { o->plant.model_error.torso_mass_scale = 0.8; }},
+      {"torso_mass_p20", [](WalkOptions* o) { o->plant.model_error.torso_mass_scale = 1.2; }},
+      {"torso_com_x", [](WalkOptions* o) { o->plant.model_error.torso_com_offset.x() = 0.015; }},
+      {"torso_com_y", [](WalkOptions* o) { o->plant.model_error.torso_com_offset.y() = 0.015; }},
+      {"leg_inertia_m30", [](WalkOptions* o) { o->plant.model_error.leg_inertia_scale = 0.7; }},
+      {"leg_inertia_p30", [](WalkOptions* o) { o->plant.model_error.leg_inertia_scale = 1.3; }},
+      {"friction_0_5", [](WalkOptions* o) { o->plant.contact.friction = 0.5; }},
+      {"stiffness_x0_3", [](WalkOptions* o) { o->plant.contact.stiffness *= 0.3; }},
+      {"stiffness_x3", [](WalkOptions* o) { o->plant.contact.stiffness *= 3.0; }},
+      {"slope_up", [](WalkOptions* o) { Terrain::ParseSlope("up:3", &o->plant.terrain); }},
+      {"slope_down", [](WalkOptions* o) { Terrain::ParseSlope("down:3", &o->plant.terrain); }},
+      {"slope_sideways", [](WalkOptions* o) { Terrain::ParseSlope("left:3", &o->plant.terrain); }},
+      {"step_up", [](WalkOptions* o) { o->plant.terrain.steps = {{0.1, 0.01}}; }},
+      {"step_down", [](WalkOptions* o) { o->plant.terrain.steps = {{0.1, -0.01}}; }},
+      {"gyro_bias", [](WalkOptions* o) { o->imu.gyro_bias.setConstant(0.05); }},
+      {"accel_bias", [](WalkOptions* o) { o->imu.accel_bias.setConstant(0.2); }},
+      {"encoder_noise", [](WalkOptions* o) { o->encoders.position_noise_stddev.setConstant(0.002); o->encoders.seed = 3; }},
+      {"encoder_stuck", [](WalkOptions* o) { o->encoder_stuck_joint = 2; o->encoder_stuck_start_s = 2.0; o->encoder_stuck_duration_s = 0.05; }},
+      {"imu_lost", [](WalkOptions* o) { o->imu_nan_start_s = 2.0; o->imu_nan_duration_s = 0.02; }},
+      {"mahony", [](WalkOptions* o) { o->attitude = "mahony"; }},
+      {"torque_limit_60", [](WalkOptions* o) { o->actuators.limit_fraction = 0.6; }},
+      {"delay_1", [](WalkOptions* o) { o->actuators.delay_samples = 1; }},
+      {"torque_noise", [](WalkOptions* o) { o->actuators.noise_stddev = 0.5; o->actuators.seed = 5; }},
+  };
+}
+
+WalkOptions Walk(double duration) {
+  WalkOptions o;
+  o.speed = 0.05;
+  o.duration_s = duration;
+  return o;
+}
+
+void ExpectTorquesFiniteAndWithinLimits(const WalkResult& r, const WalkOptions& o, const std::string& what) {
+  const FaultSummary f = SummarizeFaults(r.loop, r.log_context(), Terrain(o.plant.terrain), o.actuators.limit_fraction);
+  EXPECT_TRUE(f.torques_finite) << what;
+  EXPECT_LE(f.max_torque_ratio, 1.0 + 1e-12) << what;
+  EXPECT_LE(f.max_applied_torque_ratio, 1.0 + 1e-12) << what;
+}
+
+class SingleFault : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(SingleFault, WalksAtFiveCentimetresPerSecondWithFiniteTorquesWithinLimits) {
+  const Fault fault = SingleFaults()[std::get<0>(GetParam())];
+  WalkOptions o = Walk(test::TestDuration(5.0, 3.0));
+  o.estimated_state = std::get<1>(GetParam());
+  fault.apply(&o);
+  const WalkResult r = RunWalk(o);
+  const std::string what = fault.name + (o.estimated_state ? " (estimated state)" : " (true state)");
+  ExpectTorquesFiniteAndWithinLimits(r, o, what);
+  if (fault.name == "friction_0_5" && o.estimated_state) {  // a known limit: slips at 0.86 s (measured)
+    EXPECT_TRUE(r.summary.fell) << "friction 0.5 on the estimated state walks now: make it a survivor";
+    return;
+  }
+  EXPECT_FALSE(r.summary.fell) << what << ": " << r.summary.reason;
+  EXPECT_FALSE(r.summary.diverged) << what << ": " << r.summary.reason;
+  EXPECT_EQ(r.summary.qp_failures, 0) << what;
+  std::printf("[ measured ] %s: max |roll| %.4f, |pitch| %.4f rad, drift %.3f m\n", what.c_str(), r.summary.max_abs_roll,
+              r.summary.max_abs_pitch, r.summary.drift_x_m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Range(0, static_cast<int>(SingleFaults().size())), ::testing::Bool()),
+                         [](const auto& info) {
+                           return SingleFaults()[std::get<0>(info.param)].name + (std::get<1>(info.param) ? "_estimated" : "_truth");
+                         });
+
+// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): a 2-tick actuator
+// delay with the default joint feedback (kp 20/60 N m/rad, kd 0.8/0.5 N m s/rad, stance/swing)
+// tips the robot within 1 s, and the same delay with those gains halved walks: the delay is
+// limited by the joint feedback loop. Friction 0.35 slips at the first steps on either state.
+// When the controller survives these, move them to SingleFaults().
+TEST(FaultInjection, KnownLimitsTwoTickDelayAgainstJointFeedbackAndLowFriction) {
+  WalkOptions o = Walk(3.0);
+  o.actuators.delay_samples = 2;
+  const WalkResult delayed = RunWalk(o);
+  EXPECT_TRUE(delayed.summary.fell);
+  EXPECT_LT(delayed.summary.fall_time_s, 1.5);
+  ExpectTorquesFiniteAndWithinLimits(delayed, o, "delay 2");
+  auto& jf = o.controller.joint_feedback;
+  jf.kp_stance *= 0.5;
+  jf.kd_stance *= 0.5;
+  jf.kp_swing *= 0.5;
+  jf.kd_swing *= 0.5;
+  const WalkResult soft = RunWalk(o);
+  EXPECT_FALSE(soft.summary.fell) << soft.summary.reason;
+  for (bool estimated : {false, true}) {
+    WalkOptions f = Walk(2.0);
+    f.plant.contact.friction = 0.35;
+    f.estimated_state = estimated;
+    const WalkResult r = RunWalk(f);
+    EXPECT_TRUE(r.summary.fell) << estimated;
+    ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.35");
+  }
+}
+
+// tau_applied_k = tau_(k-2) (the log's rows are the 2 ms controller samples), zero before.
+TEST(FaultInjection, ActuatorDelayOfTwoTicksShiftsTheAppliedTorquesByTwoSamples) {
+  WalkOptions o = Walk(2.0);
+  o.actuators.delay_samples = 2;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  const auto& log = *r.loop.log;
+  int compared = 0;
+  for (const auto& n : r.loop.model->joint_names()) {
+    const auto cmd = log.Series(r.log_context(), "tau_" + n), applied = log.Series(r.log_context(), "tau_applied_" + n);
+    ASSERT_EQ(cmd.size(), applied.size());
+    EXPECT_EQ(applied[0], 0.0);
+    EXPECT_EQ(applied[1], 0.0);
+    for (size_t k = 2; k < cmd.size(); ++k, ++compared) ASSERT_EQ(applied[k], cmd[k - 2]) << n << " row " << k;
+  }
+  EXPECT_GT(compared, 5000);
+}
+
+// Over whole gait cycles the feet carry the robot's weight: sum of contact forces ~ m g (world
+// up) plus m times the mean acceleration (~0). In the slope's frame that is m g cos(s) along the
+// normal and m g sin(s) up the slope (friction holds the robot on it): the contact normal is
+// the slope's, not world z. Margins: the mean acceleration over 3 s of walking moves the mean
+// force by < 2 % of m g (measured 0.3 %).
+TEST(FaultInjection, OnAThreeDegreeSlopeTheFeetPushAlongTheSlopeNormalAndFrictionHoldsTheRobot) {
+  WalkOptions o = Walk(4.0);
+  Terrain::ParseSlope("up:3", &o.plant.terrain);
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  const auto& log = *r.loop.log;
+  const auto& c = r.log_context();
+  const auto t = log.Series(c, "t");
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  long rows = 0;
+  for (const char* side : {"left", "right"}) {
+    const auto x = log.Series(c, std::string("grf_") + side + "_x"), y = log.Series(c, std::string("grf_") + side + "_y"),
+               z = log.Series(c, std::string("grf_") + side + "_z");
+    for (size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= 1.0) sum += Eigen::Vector3d(x[k], y[k], z[k]);
+  }
+  for (double tk : t) rows += tk >= 1.0;
+  const Eigen::Vector3d mean = sum / static_cast<double>(rows);
+  const double mg = r.loop.model->total_mass() * 9.81, s = 3.0 * std::numbers::pi / 180.0;
+  const Terrain terrain(o.plant.terrain);
+  const Eigen::Vector3d n = terrain.normal(), up_slope = terrain.ground_to_world().col(0);
+  std::printf("[ measured ] mean contact force %.3f %.3f %.3f N; normal %.3f (m g cos s %.3f), up-slope %.3f (m g sin s %.3f)\n", mean.x(),
+              mean.y(), mean.z(), mean.dot(n), mg * std::cos(s), mean.dot(up_slope), mg * std::sin(s));
+  EXPECT_NEAR(mean.dot(n), mg * std::cos(s), 0.02 * mg);
+  EXPECT_NEAR(mean.dot(up_slope), mg * std::sin(s), 0.02 * mg);
+}
+
+// The plant simulates the heavier torso; the controller's model is the URDF's.
+TEST(FaultInjection, ModelErrorChangesThePlantOnlyAndTheControllerKeepsTheNominalModel) {
+  WalkOptions o = Walk(0.1);
+  o.plant.model_error.torso_mass_scale = 1.2;
+  const WalkLoop loop = BuildWalkLoop(o);
+  const double nominal = UrdfModel::FromFile(UrdfModel::BraverUrdfPath()).total_mass();
+  EXPECT_NEAR(loop.model->total_mass(), nominal, 1e-12);
+  EXPECT_NEAR(loop.plant->model().total_mass(), nominal + 0.2 * 4.394, 1e-12);
+}
+
+}  // namespace
+}  // namespace braver
