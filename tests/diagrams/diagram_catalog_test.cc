@@ -1,7 +1,8 @@
 // DiagramCatalog: every named diagram is built on its own, outlives whatever its builder made
-// (the catalog keeps only the diagram: a block pointing into a destroyed robot model used to
-// crash the closed loop when run; AddressSanitizer reports any such read in the sanitizer pass),
-// and the complete ones (no exported input) simulate.
+// (the catalog keeps only the diagram: the observers' robot-model block pointed into the walk
+// loop's destroyed model, and running closed-loop threw std::bad_alloc here in a normal build;
+// AddressSanitizer reports any such read in the sanitizer pass), and the complete ones (no
+// exported input) simulate.
 #include "diagrams/diagram_catalog.h"
 
 #include <gtest/gtest.h>
