@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "apps/compare_logs_command.h"
 #include "apps/graph_command.h"
 #include "apps/model_command.h"
 #include "apps/reproduce_command.h"
@@ -45,6 +46,7 @@ const std::vector<Command>& Commands() {
       {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"reproduce", "the paper reproduced: every experiment, then DIR/report.html and report.md (braver reproduce --help)", ReproduceCommand},
       {"reproduce-part", "one part of reproduce (run by its pool)", ReproducePartCommand},
+      {"compare-logs", "two logs column by column: braver compare-logs A.csv B.csv [--tol 1e-9] (exit 1 if they differ)", CompareLogsCommand},
       {"test", "build and run the whole test suite (ctest); --sanitize: under ASan and UBSan", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
       {"fuzz", "fuzz the parsers with libFuzzer: braver fuzz [TARGET...] [--seconds N]", ScriptOnly},

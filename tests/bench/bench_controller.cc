@@ -11,6 +11,10 @@
 //   BM_TorqueQp/dense and /ipopt: the same recorded torque QPs (eq. 29) solved by each backend;
 //     BM_TorqueQpRatio reports ipopt_over_dense measured in one run.
 //   BM_ClosedLoop: realtime_factor of the whole walking loop (plant included), 5 s walks.
+//   BM_ClosedLoop30s/reference:0|1: the acceptance walk (WalkOptions{}: 30 s at 0.05 m/s, the
+//     proposed observer, the log) on today's controller path and on the old one; counters
+//     realtime_factor (wall clock, as summary.json) and cpu_realtime_factor (simulated s per s
+//     of this process's CPU time: what a loaded machine leaves of it).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -189,9 +193,31 @@ void BM_ClosedLoop(benchmark::State& state) {
   state.counters["realtime_factor"] = rtf;
 }
 
+double ProcessCpuSeconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+void BM_ClosedLoop30s(benchmark::State& state) {
+  SetControllerReferencePath(state.range(0) != 0);
+  double rtf = 0, cpu_rtf = 0;
+  for (auto _ : state) {
+    const double c = ProcessCpuSeconds();
+    const WalkResult r = RunWalk(WalkOptions{});
+    cpu_rtf = r.summary.duration_s / (ProcessCpuSeconds() - c);
+    rtf = r.summary.realtime_factor;
+    if (r.summary.fell) state.SkipWithError("the acceptance walk fell");
+  }
+  SetControllerReferencePath(false);
+  state.counters["realtime_factor"] = rtf;
+  state.counters["cpu_realtime_factor"] = cpu_rtf;
+}
+
 }  // namespace braver
 
 using braver::BM_ClosedLoop;
+using braver::BM_ClosedLoop30s;
 using braver::BM_ControllerTick;
 using braver::BM_ControllerTickRatio;
 using braver::BM_TorqueQp;
@@ -202,4 +228,5 @@ BENCHMARK_CAPTURE(BM_TorqueQp, dense, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, true)->Unit(benchmark::kMicrosecond)->MinTime(1.0);
 BENCHMARK(BM_TorqueQpRatio)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoop)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoop30s)->ArgName("reference")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
