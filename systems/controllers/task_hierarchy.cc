@@ -34,24 +34,27 @@ void Step(const TaskJacobian& J_task, const Matrix12d* Minv, double damping, boo
   using Jac = Eigen::Matrix<double, R, kNv>;
   using Inv = Eigen::Matrix<double, kNv, R>;
   const Jac J = J_task;
-  const Jac Jpre = J * *N;
+  // lazyProduct: coefficient-based products, unrolled at these sizes (Eigen would otherwise
+  // take its blocked GEMM, with packing, for products whose sizes sum past 20).
+  const Jac Jpre = J.lazyProduct(*N);
   Inv B;
   if (Minv) {
-    B.noalias() = *Minv * Jpre.transpose();
+    B = Minv->lazyProduct(Jpre.transpose());
   } else {
     B = Jpre.transpose();
   }
-  const Gram<R> G = Jpre * B;
+  const Gram<R> G = Jpre.lazyProduct(B);
   Gram<R> Gd = G;
   Gd.diagonal().array() += damping * damping;
   const Eigen::LDLT<Gram<R>> ldlt(Gd);
   for (int k = 0; k < count; ++k) {
-    const Eigen::Matrix<double, R, 1> rhs = targets[k] - J * *x[k];
-    *x[k] += B * ldlt.solve(rhs);
+    const Eigen::Matrix<double, R, 1> rhs = targets[k] - J.lazyProduct(*x[k]);
+    *x[k] += B.lazyProduct(ldlt.solve(rhs));
   }
   if (last) return;
-  const Inv NB = *N * (B * TruncatedInverse<R>(G, TaskHierarchy::kTruncation));
-  N->noalias() -= NB * Jpre;
+  const Inv BG = B.lazyProduct(TruncatedInverse<R>(G, TaskHierarchy::kTruncation));
+  const Inv NB = N->lazyProduct(BG);
+  *N -= NB.lazyProduct(Jpre);
 }
 
 // The generic recursions on dynamic-size task matrices (the implementation before issue 18).

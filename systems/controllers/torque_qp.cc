@@ -90,7 +90,7 @@ void TorqueQp::CalcCommand(const Context& ctx, JointCommand* out) const {
     qp.H.block(iE, iE, 3 * ns, 3 * ns).diagonal().setConstant(config_.w_eps);
   } else {
     // Eliminated: 1/2 w_eps |J_st dq_ddot + c|^2 adds w_eps J_st' J_st to H and w_eps J_st' c to g.
-    Matrix12d HQ = config_.w_eps * (Jst.transpose() * Jst);
+    Matrix12d HQ = config_.w_eps * Jst.transpose().lazyProduct(Jst);  // coefficient-based: no GEMM
     HQ.diagonal() += config_.w2;
     qp.H.block(iQ, iQ, 12, 12) = HQ;
     qp.g.segment<12>(iQ) = config_.w_eps * (Jst.transpose() * c);
