@@ -15,6 +15,7 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
   if (!(c.integral_band >= 0.0)) throw InputError("foot placement: integral_band must be >= 0 m/s, got " + std::to_string(c.integral_band));
   if (!(c.max_integral >= 0.0)) throw InputError("foot placement: max_integral must be >= 0 m, got " + std::to_string(c.max_integral));
   if (!(c.k_ext >= 0.0 && c.k_ext <= 2.0)) throw InputError("foot placement: k_ext must be in [0, 2], got " + std::to_string(c.k_ext));
+  if (!(c.ext_tau >= 0.0 && c.ext_tau <= 10.0)) throw InputError("foot placement: ext_tau must be in [0, 10] s, got " + std::to_string(c.ext_tau));
   if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
@@ -34,8 +35,8 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
   const Eigen::Vector3d c = m.com_position(), cd = m.com_velocity();
   const Eigen::Matrix3d& R = m.torso_rotation();
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  // The pendulum's equilibrium under the external force: f_ext z0 / (m g), z0 the CoM height.
-  const Eigen::Vector2d f_ext = ctx.input(w_ext_).head<2>();
+  // The pendulum's equilibrium under the (sustained) external force: f_ext z0 / (m g), z0 the CoM height.
+  const Eigen::Vector2d f_ext = config_.ext_tau > 0.0 ? mem.f_ext_filtered : Eigen::Vector2d(ctx.input(w_ext_).head<2>());
   const Eigen::Vector2d shift = f_ext.allFinite() ? Eigen::Vector2d(config_.k_ext * f_ext * c.z() / (m.total_mass() * m.gravity()))
                                                   : Eigen::Vector2d::Zero();
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
@@ -88,6 +89,10 @@ void FootPlacement::Update(Context& ctx) const {
   const GaitState& g = ctx.input(gait_);
   for (int i = 0; i < kNumLegs; ++i) mem.was_stance[i] = g.stance[i];
   mem.initialized = true;
+  const Eigen::Vector2d f_ext = ctx.input(w_ext_).head<2>();
+  if (config_.ext_tau > 0.0 && f_ext.allFinite()) {  // a non-finite estimate is skipped (the last good one is held)
+    mem.f_ext_filtered += (f_ext - mem.f_ext_filtered) * (period_ / (config_.ext_tau + period_));
+  }
   if (g.walking) {
     const Eigen::Vector2d err = ctx.input(model_).model->com_velocity().head<2>() - ctx.input(command_).head<2>();
     // Anti-windup: the integrand is the error low-passed over half a gait cycle (which removes

@@ -13,7 +13,11 @@
 // inverted pendulum of height z0 the capture point is xi = c + c_dot / omega0 (omega0 =
 // sqrt(g / z0)); stepping at c_td + c_dot (T_st / 2 + k_v) puts the foot at the capture point
 // when T_st / 2 + k_v = 1 / omega0, so k_v ~ 1/omega0 - T_st/2 (about 0.09 s here) gives
-// deadbeat velocity correction; smaller k_v is gentler.
+// deadbeat velocity correction; smaller k_v is gentler. Measured trade-off (run walk, the 7 kg
+// cart from t = 0, compensation on): 0.12 can lock the drag into a 0.6 s slack-taut rope cycle
+// (the taut rope yanks the torso back to -0.15 m/s, the next steps throw it to 0.5 m/s, the
+// rope snaps taut again), 0.09 does not enter it at 0.05-0.15 m/s but recovers a 75 N, 0.1 s
+// forward push in 2.4 s instead of 0.85 s; the default stays 0.12.
 // Lateral (with lip_prediction, the default, and the other foot in stance): laterally the CoM of
 // a point-foot biped moves as a linear inverted pendulum about the stance foot p_s (measured in
 // closed loop: y_ddot = 19.5 (y - p_s), correlation 0.89; forward it does not, the torso's pitch
@@ -32,6 +36,12 @@
 // W_ext = [f_ext; tau_ext] the estimated external wrench at the CoM, the pendulum's equilibrium
 // moves by f_ext / (m omega0^2) = f_ext z0 / (m g) in the direction of the force, and every
 // target is shifted by that (horizontal components of f_ext; k_ext = 1 applies it in full).
+// With ext_tau > 0 the shift is that of a sustained force: it reads f_ext low-passed with the
+// time constant ext_tau (first order, s; default 0: unfiltered). Fed at full size, the shift of
+// an intermittent pull (the cart's rope going slack and taut) through the estimator's lag feeds
+// the rope cycle above: with the short stand and the proposed estimator's compensation, 0.4 s
+// took the drag at 0.1 m/s from a mean tension of 5.0 N (slack 77 % of the time) to 7.9 N
+// (slack 2 %); the low-lag estimator's compensation still cycled.
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
@@ -40,7 +50,8 @@
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
 //        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
 //        output targets FootTargets (liftoff and touchdown per leg, world).
-// State: the lift-off position of each leg, the last targets, e_i and the low-passed error.
+// State: the lift-off position of each leg, the last targets, e_i, the low-passed error and the
+// low-passed f_ext.
 #include <string>
 
 #include "systems/controllers/controller_types.h"
@@ -65,6 +76,7 @@ struct FootPlacementConfig {
   bool lip_prediction = true;   // lateral: LIP prediction and P2-orbit feedback (see above), else as forward
   double k_ext = 1.0;           // (-), share of the external-force shift f_ext z0 / (m g) applied
   double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
+  double ext_tau = 0.0;         // s, time constant of the low pass on f_ext for the shift (0: none)
 };
 
 class FootPlacement final : public System {
@@ -90,6 +102,7 @@ class FootPlacement final : public System {
     bool initialized = false;
     Eigen::Vector2d integral = Eigen::Vector2d::Zero();  // m, integral of (c_dot - v_d)
     Eigen::Vector2d err_filtered = Eigen::Vector2d::Zero();  // m/s, (c_dot - v_d) low-passed over T/2
+    Eigen::Vector2d f_ext_filtered = Eigen::Vector2d::Zero();  // N, horizontal f_ext low-passed over ext_tau
   };
   void CalcTargets(const Context& ctx, FootTargets* out) const;
 

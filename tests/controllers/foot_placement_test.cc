@@ -308,6 +308,40 @@ TEST(FootPlacement, ExternalForceShiftsTheTargetsToTheEquilibrium) {
   }
 }
 
+// With ext_tau > 0 the shift reads f_ext through a first-order low pass: after the force steps
+// on, the remaining shift (full - shift) shrinks by a = tau / (tau + dt) every tick (the discrete
+// filter's closed form), reaches the full equilibrium shift f z0 / (m g) after many tau, and a
+// non-finite estimate leaves it where it was.
+TEST(FootPlacement, ExtTauLowPassesTheForceShift) {
+  FootPlacementConfig c;
+  c.ext_tau = 0.4;
+  const Vector2d f(5.0, -10.0);
+  Harness base(c), h(c);
+  for (Harness* x : {&base, &h}) {
+    x->state = Translating(Vector3d(0.1, 0.05, 0.0));
+    x->Swing(kLeft, 0.3);  // not walking: the velocity integral stays 0, the target stays live
+  }
+  h.wrench.head<2>() = f;
+  auto shift = [&] { return Vector2d((h.Step().touchdown[kLeft] - base.Step().touchdown[kLeft]).head<2>()); };
+  shift();
+  shift();  // from here both have lifted off and updated
+  const Vector2d full = f * h.model.com_position().z() / (h.model.total_mass() * 9.81);
+  const double a = c.ext_tau / (c.ext_tau + kPeriod);
+  Vector2d prev = shift();
+  EXPECT_LT(prev.norm(), 0.02 * full.norm());
+  for (int k = 0; k < 300; ++k) {
+    const Vector2d now = shift();
+    EXPECT_LT(((full - now) - a * (full - prev)).norm(), 1e-9 * full.norm()) << "tick " << k;
+    prev = now;
+  }
+  for (int k = 0; k < 2000; ++k) prev = shift();  // 4 s more: about 10 tau in all
+  EXPECT_LT((prev - full).norm(), 1e-3 * full.norm());
+  h.wrench(0) = std::nan("");
+  const Vector2d held = shift();
+  EXPECT_LT((held - prev).norm(), 1e-12);
+  EXPECT_TRUE(held.allFinite());
+}
+
 TEST(FootPlacement, BadParametersThrow) {
   auto make = [](FootPlacementConfig c) { FootPlacement f("fp", c, kPeriod); };
   FootPlacementConfig c;
@@ -327,6 +361,9 @@ TEST(FootPlacement, BadParametersThrow) {
   EXPECT_THROW(make(c), InputError);
   c = {};
   c.k_ext = 3.0;
+  EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.ext_tau = -0.1;
   EXPECT_THROW(make(c), InputError);
   EXPECT_NO_THROW(make(FootPlacementConfig{}));
 }
