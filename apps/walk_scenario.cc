@@ -77,6 +77,8 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::string speed_profile;
   app.add_option("--speed-profile", speed_profile, "commanded forward speed over time, t0:v0,t1:v1,... (s:m/s, linear between, held outside; replaces --speed)");
   app.add_option("--lateral-speed", o.lateral_speed, "commanded lateral speed, m/s")->capture_default_str()->check(CLI::Range(-0.5, 0.5));
+  app.add_option("--yaw-rate", o.yaw_rate, "commanded yaw rate, rad/s (turning by foot placement and abad: BRAVER has no hip yaw)")
+      ->capture_default_str()->check(CLI::Range(-kMaxYawRate, kMaxYawRate));
   app.add_option("--duration", o.duration_s, "simulated time, s")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--disturbance", disturbances, std::string("disturbance, repeatable: ") + DisturbanceSpec::Grammar());

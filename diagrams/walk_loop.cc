@@ -159,13 +159,13 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
   System* command_block = nullptr;
   if (o.speed_profile.empty()) {
-    command_block = &b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, 0.0), T);
-  } else {  // (t, v_x) knots, interpolated linearly; the lateral speed stays constant
+    command_block = &b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, o.yaw_rate), T);
+  } else {  // (t, v_x) knots, interpolated linearly; the lateral speed and yaw rate stay constant
     std::vector<double> times;
     std::vector<Eigen::Vector3d> values;
     for (const Eigen::Vector2d& k : o.speed_profile) {
       times.push_back(k.x());
-      values.emplace_back(k.y(), o.lateral_speed, 0.0);
+      values.emplace_back(k.y(), o.lateral_speed, o.yaw_rate);
     }
     command_block = &b.Add<PiecewiseLinearSource<3>>("velocity_command", times, values, T);
   }

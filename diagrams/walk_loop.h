@@ -33,6 +33,10 @@ struct WalkOptions {
   // drift_x_m from the profile's path.
   std::vector<Eigen::Vector2d> speed_profile;
   double lateral_speed = 0.0;   // m/s
+  // rad/s, commanded yaw rate (third entry of the controller's command): the trunk planner's
+  // heading reference integrates it; the feet step in the torso's heading frame. The velocity
+  // commands stay in world (speed along world x, lateral_speed along world y).
+  double yaw_rate = 0.0;
   double duration_s = 30.0;     // the log holds this long a run
   std::string qp_solver = "dense";  // dense | ipopt
   double log_period_s = 2e-3;

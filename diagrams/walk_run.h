@@ -42,6 +42,10 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
 // acceleration); every command's --speed and --speed-profile accept this range only.
 constexpr double kMinWalkSpeed = -0.7, kMaxWalkSpeed = 0.7;
 
+// The yaw rates (rad/s) `--yaw-rate` accepts (measured: 3 rad/s either way walks 20 s at 0 and
+// +-0.1 m/s, mean rate within 0.2 % of the command; larger rates were not tried).
+constexpr double kMaxYawRate = 3.0;
+
 // The commanded forward distance (m) over [0, t_end]: speed t_end, or the integral of the
 // piecewise-linear speed_profile (held before its first and after its last knot).
 double CommandedDistance(const WalkOptions& options, double t_end);
