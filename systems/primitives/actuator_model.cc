@@ -31,6 +31,7 @@ ActuatorModel::ActuatorModel(std::string name, const ActuatorModelConfig& config
 
 ActuatorModel::Line ActuatorModel::Fresh() const {
   Line l;
+  for (Vector6& u : l.past) u.setZero();  // Eigen leaves fixed-size matrices uninitialized
   l.stream = NormalSampler(config_.seed);
   Draw(&l);
   return l;

@@ -44,7 +44,7 @@ class ActuatorModel final : public System {
   static constexpr int kMaxDelay = 50;
   struct Line {
     static constexpr const char* kTypeName = "ActuatorModel::Line";
-    std::array<Vector6, kMaxDelay> past{};  // the last N commands, oldest at `head`
+    std::array<Vector6, kMaxDelay> past;  // the last N commands, oldest at `head` (zeroed by Fresh)
     int head = 0;
     NormalSampler stream;
     Vector6 noise = Vector6::Zero();  // n_k, N m
