@@ -43,8 +43,7 @@ void WritePlots(const std::string& log, const std::string& out) {
 // them (s after the push ends; -1 if one never recovered or the robot fell), and push_peak_dv
 // (m/s, the largest velocity change along a push's axis).
 std::string SummaryJson(const WalkOptions& o, const WalkResult& r) {
-  std::string json = AppendFaultSummary(
-      ToJson(r.summary), SummarizeFaults(r.loop, r.log_context(), Terrain(o.plant.terrain), o.actuators.identity() ? 1.0 : o.actuators.limit_fraction));
+  std::string json = WalkRunSummaryJson(o, r.loop, r.log_context(), r.summary);
   double recovery = 0.0, peak = 0.0;
   bool pushed = false;
   for (const auto& d : o.disturbances) {

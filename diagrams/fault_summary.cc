@@ -87,4 +87,10 @@ std::string AppendFaultSummary(const std::string& json, const FaultSummary& s) {
   return head + f.str();
 }
 
+std::string WalkRunSummaryJson(const WalkOptions& o, const WalkLoop& loop, const Context& log_context,
+                               const WalkSummary& summary) {
+  const double limit = o.actuators.identity() ? 1.0 : o.actuators.limit_fraction;
+  return AppendFaultSummary(ToJson(summary), SummarizeFaults(loop, log_context, Terrain(o.plant.terrain), limit));
+}
+
 }  // namespace braver

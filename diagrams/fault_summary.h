@@ -15,6 +15,7 @@
 #include <string>
 
 #include "diagrams/walk_loop.h"
+#include "diagrams/walk_run.h"
 #include "plants/terrain.h"
 #include "systems/framework/context.h"
 
@@ -36,5 +37,10 @@ FaultSummary SummarizeFaults(const WalkLoop& loop, const Context& log_context, c
                              double actuator_limit_fraction, double settle_s = 1.0);
 // `json` (an object ending in "}\n") with the summary's fields added before its closing brace.
 std::string AppendFaultSummary(const std::string& json, const FaultSummary& s);
+// summary.json of a walking run as `braver run walk` and the Python module write it: the
+// WalkSummary with the FaultSummary of its log (the run's terrain and actuator limit), without the
+// push fields the command adds for pushes. `log_context`: the context of loop.log.
+std::string WalkRunSummaryJson(const WalkOptions& o, const WalkLoop& loop, const Context& log_context,
+                               const WalkSummary& summary);
 
 }  // namespace braver

@@ -82,6 +82,12 @@ void BraverPlant::Update(Context& ctx) const {
   const PlantState& p = s.plant->state();
   if (!p.q.allFinite()) return SetDivergence(s, ctx.time() + period_, wrench, "the generalized positions q became non-finite");
   if (!p.v.allFinite()) return SetDivergence(s, ctx.time() + period_, wrench, "the generalized velocities v became non-finite");
+  if (const double v = p.v.cwiseAbs().maxCoeff(); v > kMaxSpeed) {
+    char what[120];
+    std::snprintf(what, sizeof what, "the generalized velocities v left any physical range (max |v_i| = %.3g > %.0f m/s or rad/s)",
+                  v, kMaxSpeed);
+    return SetDivergence(s, ctx.time() + period_, wrench, what);
+  }
 }
 
 void BraverPlant::CalcState(const Context& ctx, RobotState* out) const {

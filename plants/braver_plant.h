@@ -8,7 +8,9 @@
 // algebraic loop.
 //
 // Divergence: when an input is not finite, the integrator throws (e.g. Simbody's "Inertia matrix
-// contains a NaN" under a 1e12 N push) or the state it reaches is not finite, the plant stops
+// contains a NaN" under a 1e12 N push) or the state it reaches is not finite or moves faster than
+// kMaxSpeed (1000 m/s or rad/s in any component of v: far beyond any motion of this robot, whose
+// joints are limited to tens of rad/s, and what a 1e12 N push gives before Simbody fails), the plant stops
 // integrating (its outputs keep the state reached) and Divergence() says when and what went
 // wrong; a stop condition ends the run with it (diagrams/walk_run.h). Nothing is thrown.
 //
@@ -33,6 +35,7 @@ namespace braver {
 
 class BraverPlant final : public System {
  public:
+  static constexpr double kMaxSpeed = 1e3;  // m/s or rad/s, any component of v: beyond it, diverged
   BraverPlant(std::string name, const PlantConfig& config, double period_s = 2e-3);
   // "BraverPlant" on Simbody, "BraverPlant (MuJoCo)" on MuJoCo (what graphs show).
   std::string kind() const override;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "diagrams/controller_config_file.h"
+#include "diagrams/fault_summary.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
 #include "python/bindings.h"
@@ -146,24 +147,23 @@ WalkOptions ToWalkOptions(const py::kwargs& kw, std::set<std::string> extra = {}
   return o;
 }
 
-py::object SummaryDict(const WalkSummary& s) { return py::module_::import("json").attr("loads")(ToJson(s)); }
+py::object SummaryDict(const std::string& json) { return py::module_::import("json").attr("loads")(json); }
 
 // A walking loop built from Python: the diagram, its simulator (with the fall detector) and what
 // the summary needs.
 struct PyWalkLoop {
   WalkLoop loop;
   std::unique_ptr<PySimulator> sim;
-  double speed = 0.0;
-  std::string engine;  // summary.json's engine
+  WalkOptions options;  // what it was built from (the summary's speed, engine, terrain, actuators)
 };
 
-void WriteRun(const std::string& out, const LogSink& log, const Context& ctx, const WalkSummary& s) {
+void WriteRun(const std::string& out, const LogSink& log, const Context& ctx, const std::string& summary_json) {
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw InputError("cannot create the output folder '" + out + "': " + ec.message());
   log.WriteCsv(ctx, out + "/log.csv");
   std::ofstream f(out + "/summary.json");
-  if (!(f << ToJson(s))) throw InputError("cannot write '" + out + "/summary.json'");
+  if (!(f << summary_json)) throw InputError("cannot write '" + out + "/summary.json'");
 }
 
 }  // namespace
@@ -179,9 +179,9 @@ void BindDiagrams(py::module_& m) {
       .def_property_readonly("observer_names", [](const PyWalkLoop& w) { return w.loop.observer_names; },
                              "log names of the observers: proposed, gm10, ...")
       .def("summary", [](PyWalkLoop& w) {
-             WalkSummary s = SummarizeWalkRun(w.loop, w.sim->sim(), w.sim->last_result(), w.speed, w.sim->wall_time());
-             s.engine = w.engine;
-             return SummaryDict(s);
+             WalkSummary s = SummarizeWalkRun(w.loop, w.sim->sim(), w.sim->last_result(), w.options.speed, w.sim->wall_time());
+             s.engine = PlantEngineName(w.options.plant.engine);
+             return SummaryDict(WalkRunSummaryJson(w.options, w.loop, w.sim->sim().context().Of(*w.loop.log), s));
            }, "the run so far summarized as summary.json (fell, mean_speed_x, max_abs_roll, ...)")
       .def("__iter__", [](py::object self) {
         return py::iter(py::make_tuple(self.attr("diagram"), self.attr("simulator")));
@@ -200,10 +200,8 @@ the disturbance observers, as `braver run walk` wires it, ready to step:
 )") + kWalkArgs;
   m.def("walk_loop", [](py::kwargs kw) {
     auto w = std::make_unique<PyWalkLoop>();
-    const WalkOptions o = ToWalkOptions(kw);
-    w->loop = BuildWalkLoop(o);
-    w->speed = o.speed;
-    w->engine = PlantEngineName(o.plant.engine);
+    w->options = ToWalkOptions(kw);
+    w->loop = BuildWalkLoop(w->options);
     w->sim = std::make_unique<PySimulator>(*w->loop.diagram);
     AddFallDetector(w->sim->sim(), *w->loop.plant);
     return w;
@@ -215,7 +213,10 @@ Runs the closed loop for `duration` seconds (or until it falls) exactly as `brav
 with the same flags: `summary` is the dict of summary.json (fell, fall_time_s, reason,
 duration_s, mean_speed_x, lateral_drift_m, drift_x_m, yaw_drift_rad, max_abs_roll,
 max_abs_pitch, height_min, height_max, height_initial, qp_failures, wall_time_s,
-realtime_factor, engine; not the push_recovery_s and push_peak_dv the CLI adds for pushes), `log` the columns of log.csv as {name: float64 array} (names without the
+realtime_factor, engine, and the robustness fields torques_finite, max_torque_ratio,
+max_applied_torque_ratio, base_est_bad_samples, attitude_bad_samples, observer_bad_samples,
+base_est_vel_rms, height_above_ground_min; not the push_recovery_s and push_peak_dv the CLI
+adds for pushes), `log` the columns of log.csv as {name: float64 array} (names without the
 units: 't', 'base_x', ..., 'f_ext_proposed_y'). Nothing is written unless out='DIR' (then
 DIR/log.csv and DIR/summary.json, byte for byte as the command-line program writes them).
 
@@ -225,8 +226,9 @@ DIR/log.csv and DIR/summary.json, byte for byte as the command-line program writ
     std::string out;
     if (kw.contains("out") && !kw["out"].is_none()) out = kw["out"].cast<std::string>();
     WalkResult r = RunWalk(o);
-    if (!out.empty()) WriteRun(out, *r.loop.log, r.log_context(), r.summary);
-    return py::make_tuple(SummaryDict(r.summary), LogColumns(*r.loop.log, r.log_context()));
+    const std::string json = WalkRunSummaryJson(o, r.loop, r.log_context(), r.summary);
+    if (!out.empty()) WriteRun(out, *r.loop.log, r.log_context(), json);
+    return py::make_tuple(SummaryDict(json), LogColumns(*r.loop.log, r.log_context()));
   }, run_doc.c_str());
 
 }
