@@ -56,6 +56,7 @@ void AddSweepOptions(CLI::App& app, SweepCli* c) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_flag("--retry-failed", c->retry_failed, "run the failed points again (finished ones are always skipped)");
   app.add_flag("--dry-run", c->dry_run, "validate and print the points (index, id, axis values, command); run none");
+  app.add_flag("--plots,!--no-plots", c->plots, "draw DIR/plot_<axis>.png after the sweep (default; --no-plots: skip them)");
   app.add_option("--sshlogin", c->sshlogins, "parallel: a host to run on (GNU parallel's --sshlogin; ':' is this one), repeatable");
   app.add_option("--chunk", c->chunk, "slurm: points per array task")->capture_default_str()->check(CLI::Range(1, 1000000));
   app.add_option("--partition", c->partition, "slurm: the partition (default: the cluster's)");
@@ -125,6 +126,7 @@ int RunSweepPlan(const SweepPlan& plan, const SweepCli& c, SweepReport* report) 
             << c.out << "/results.md\n";
   for (const auto& f : r.failures) std::cerr << "braver sweep: failed: " << f << "\n";
   // The metrics against each axis (scripts/plot_sweep.py); a sweep without plots is still whole.
+  if (!c.plots) return r.failed ? 4 : 0;
   const std::string plot = "/usr/bin/python3 " + ParallelBackend::Quote(DataPath("scripts/plot_sweep.py")) + " " +
                            ParallelBackend::Quote(c.out);
   if (std::system(plot.c_str()) == 0) std::cout << "sweep: wrote " << c.out << "/plot_<axis>.png per axis\n";

@@ -21,6 +21,7 @@ struct SweepCli {
   std::string backend = "local";
   double point_timeout_s = 0.0;
   bool retry_failed = false, dry_run = false;
+  bool plots = true;  // DIR/plot_<axis>.png (scripts/plot_sweep.py, about 1 s per sweep)
   std::vector<std::string> sshlogins;
   int chunk = 10;
   std::string partition, time;

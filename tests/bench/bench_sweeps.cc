@@ -48,7 +48,9 @@ void BM_SweepWalks(benchmark::State& state) {
   double busy = 0.0, wall = 0.0;
   for (auto _ : state) {
     fs::remove_all(d + "/out");
-    const double s = Seconds({Braver(), "sweep", d + "/walks.yaml", "--out", d + "/out", "--jobs", std::to_string(state.range(0))}, state);
+    // --no-plots: the pool's throughput, without the plots' fixed cost per sweep (BM_SweepPlots).
+    const double s = Seconds({Braver(), "sweep", d + "/walks.yaml", "--out", d + "/out", "--jobs", std::to_string(state.range(0)),
+                              "--no-plots"}, state);
     state.SetIterationTime(s);
     wall += s;
     for (const auto& row : sweep_test::ReadResults(d + "/out")) busy += std::stod(row.at("point_wall_s"));
@@ -59,6 +61,15 @@ void BM_SweepWalks(benchmark::State& state) {
   state.counters["in_flight"] = busy / wall;
 }
 BENCHMARK(BM_SweepWalks)->ArgName("jobs")->Arg(1)->Arg(2)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The plots' fixed cost per sweep: scripts/plot_sweep.py on the 16-point sweep's results.
+void BM_SweepPlots(benchmark::State& state) {
+  const std::string d = "/tmp/braver-bench-sweeps/walks/out";
+  if (!fs::exists(d + "/results.csv")) return state.SkipWithError(("run BM_SweepWalks first (it writes " + d + ")").c_str());
+  const std::string script = (fs::path(Braver()).parent_path().parent_path().parent_path() / "scripts" / "plot_sweep.py").string();
+  for (auto _ : state) state.SetIterationTime(Seconds({"/usr/bin/python3", script, d}, state));
+}
+BENCHMARK(BM_SweepPlots)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 double alone_s = 0.0;  // set by BM_Point/alone, which runs first
 
