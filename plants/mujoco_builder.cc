@@ -65,6 +65,13 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
                          "<inertial pos=\"0 0 0\" mass=\"" + Num(m) + "\" diaginertia=\"" + Num(m / 12.0 * (0.09 + 0.04)) +
                          " " + Num(m / 12.0 * (0.16 + 0.04)) + " " + Num(m / 12.0 * (0.16 + 0.09)) + "\"/></body>";
   }
+  // One predefined pair per foot (ground with itself here; set to the foot's sphere below): the
+  // only pairs that collide, so MuJoCo's broadphase is skipped (mjCOL_PAIR).
+  options.model_xml = "<contact>";
+  for (size_t f = 0; f < model_.feet().size(); ++f) {
+    options.model_xml += "<pair geom1=\"braver_ground\" geom2=\"braver_ground\"/>";
+  }
+  options.model_xml += "</contact>";
   MujocoUrdfLoader loader(urdf_path_, model_, options);
   MjModelPtr model = loader.Release();
   mjModel* m = model.get();
@@ -75,8 +82,13 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
   m->opt.gravity[0] = m->opt.gravity[1] = 0.0;
   m->opt.gravity[2] = config_.gravity ? -config_.gravity_magnitude : 0.0;
   if (!config_.contact.enabled) m->opt.disableflags |= mjDSBL_CONTACT;
-  m->opt.enableflags |= mjENBL_ENERGY;
-  for (int j = 0; j < m->njnt; ++j) m->jnt_limited[j] = 0;
+  // No passive forces (no joint damping, springs or fluid: mj_passive would add zeros); the
+  // energies are computed on request (MujocoPlant), not at every step.
+  m->opt.disableflags |= mjDSBL_PASSIVE;
+  for (int j = 0; j < m->njnt; ++j) {
+    m->jnt_limited[j] = 0;
+    m->jnt_stiffness[j] = 0.0;
+  }
   for (int j = 0; j < m->nv; ++j) {
     m->dof_damping[j] = 0.0;
     m->dof_frictionloss[j] = 0.0;
@@ -98,6 +110,7 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
   for (int g = 0; g < m->ngeom; ++g) m->geom_contype[g] = m->geom_conaffinity[g] = 0;
   const int ground = mj_name2id(m, mjOBJ_GEOM, "braver_ground");
   set_contact(ground, 0, 1);
+  int pair = 0;
   for (const FootSphere& f : model_.feet()) {
     const int b = mj_name2id(m, mjOBJ_BODY, f.link.c_str());
     int geom = -1;
@@ -106,7 +119,19 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
     }
     if (geom < 0) throw std::runtime_error("MuJoCo has no sphere on the foot link '" + f.link + "'");
     set_contact(geom, 1, 0);
+    // The foot's pair: the parameters MuJoCo mixes from the two geoms' (equal) ones.
+    const int p = pair++;
+    m->pair_geom1[p] = ground;  // the plane first, as MuJoCo orders a plane-sphere contact
+    m->pair_geom2[p] = geom;
+    m->pair_signature[p] = ((m->geom_bodyid[ground] + 1) << 16) + m->geom_bodyid[geom] + 1;
+    m->pair_dim[p] = m->geom_condim[geom];
+    m->pair_margin[p] = m->pair_gap[p] = 0.0;
+    m->pair_friction[5 * p] = m->pair_friction[5 * p + 1] = config_.contact.friction;
+    for (int i = 2; i < 5; ++i) m->pair_friction[5 * p + i] = 0.0;
+    for (int i = 0; i < mjNREF; ++i) m->pair_solref[mjNREF * p + i] = m->geom_solref[mjNREF * geom + i];
+    for (int i = 0; i < mjNIMP; ++i) m->pair_solimp[mjNIMP * p + i] = m->geom_solimp[mjNIMP * geom + i];
   }
+  m->opt.collision = mjCOL_PAIR;
   if (config_.gantry == Gantry::kFixedTorso) m->body_pos[3 * 1 + 2] = torso_height_;
   if (with_box) {
     UrdfInertial torso;

@@ -17,7 +17,10 @@
 //   options      timestep = integrator.max_step, Euler (MuJoCo's semi-implicit Euler: v += h a,
 //                then q += h v_new, the same scheme as the Simbody plant's) or RK4, gravity
 //                (0, 0, -gravity_magnitude) or off, contact off when contact.enabled is false;
-//                joint limits are not enforced (like the Simbody plant).
+//                joint limits are not enforced (like the Simbody plant); no passive forces
+//                (the URDF's joints have no damping or springs).
+//   collisions   only the predefined pairs (mjCOL_PAIR): ground with each foot sphere, with the
+//                contact parameters above (no broadphase: nothing else may collide).
 #include "plants/mujoco_urdf_loader.h"
 #include "plants/plant_config.h"
 #include "plants/urdf_model.h"

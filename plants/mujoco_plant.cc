@@ -31,6 +31,20 @@ void BodyVelocity(const mjModel* m, const mjData* d, int b, Eigen::Vector3d* w, 
   *v = Vec(res + 3);
 }
 
+// d->cacc of body 1 (the torso), as mj_rnePostConstraint computes it for every body (world
+// cacc = [0; -gravity], then cacc_b = cacc_parent + cdof_dot qvel + cdof qacc over b's dofs;
+// com-based spatial acceleration, world axes): the one body whose acceleration the outputs
+// read (mj_objectAcceleration). Needs the velocity stage and qacc.
+void TorsoComAcceleration(const mjModel* m, mjData* d) {
+  mjtNum* a = d->cacc + 6;
+  mju_zero(a, 6);
+  if (!(m->opt.disableflags & mjDSBL_GRAVITY)) mju_scl3(a + 3, m->opt.gravity, -1.0);
+  for (int j = m->body_dofadr[1]; j < m->body_dofadr[1] + m->body_dofnum[1]; ++j) {
+    mju_addToScl(a, d->cdof_dot + 6 * j, d->qvel[j], 6);
+    mju_addToScl(a, d->cdof + 6 * j, d->qacc[j], 6);
+  }
+}
+
 }  // namespace
 
 struct MujocoPlant::Impl {
@@ -245,7 +259,7 @@ struct MujocoPlant::Impl {
     mj_fwdActuation(m, d);
     mj_fwdAcceleration(m, d);
     mj_fwdConstraint(m, d);
-    mj_rnePostConstraint(m, d);
+    TorsoComAcceleration(m, d);
     ready = true;
     FillOutputs();
   }
@@ -401,9 +415,15 @@ Eigen::VectorXd MujocoPlant::StandingConfiguration(const Eigen::VectorXd& joint_
 
 const PlantState& MujocoPlant::state() const { return impl_->out; }
 
-double MujocoPlant::KineticEnergy() const { return impl_->d->energy[1]; }
+// MuJoCo's energies of the current state (d holds its position and velocity stages after
+// SetState and AdvanceTo), computed on request: mjENBL_ENERGY would compute them every step.
+double MujocoPlant::KineticEnergy() const {
+  mj_energyVel(impl_->m, impl_->d);
+  return impl_->d->energy[1];
+}
 
 double MujocoPlant::PotentialEnergy() const {
+  mj_energyPos(impl_->m, impl_->d);
   double e = impl_->d->energy[0];
   if (impl_->cart >= 0) e += Rope(impl_->config.cart).PotentialEnergy(impl_->EvalRope().rope.length);
   return e;

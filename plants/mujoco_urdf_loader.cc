@@ -73,6 +73,7 @@ MujocoUrdfLoader::MujocoUrdfLoader(const std::string& urdf_path, const UrdfModel
   }
   mjcf.insert(mjcf.find('>', body) + 1, options.root_joint);
   mjcf.insert(mjcf.rfind("</worldbody>"), options.world_xml);
+  mjcf.insert(mjcf.rfind("</mujoco>"), options.model_xml);
   model_ = LoadText("robot.xml", mjcf);
   mjModel* m = model_.get();
   const int root_joints = m->njnt > 0 && m->jnt_bodyid[0] == 1 && !options.root_joint.empty() ? 1 : 0;

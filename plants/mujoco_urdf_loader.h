@@ -5,8 +5,9 @@
 //
 // How: MuJoCo fixes a URDF's root to the world, so the URDF is loaded once as is (fusestatic
 // off: every URDF link stays a MuJoCo body, fixed joints included), saved as MJCF, the root
-// joint (`root_joint`, e.g. "<freejoint/>") inserted in the root body and `world_xml` (more
-// bodies and geoms) at the end of <worldbody>, and the MJCF reloaded. mj_saveLastXML rounds to
+// joint (`root_joint`, e.g. "<freejoint/>") inserted in the root body, `world_xml` (more
+// bodies and geoms) at the end of <worldbody> and `model_xml` at the end of <mujoco>, and the
+// MJCF reloaded. mj_saveLastXML rounds to
 // ~6 digits, so every geometric and inertial field of the robot's bodies, joints and geoms is
 // then copied from the first load. MuJoCo's own eigen-decomposition of a full inertia tensor is
 // good to ~1e-8 relative only: it is checked against the URDF link's tensor at 1e-6
@@ -37,6 +38,7 @@ using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 struct MujocoUrdfOptions {
   std::string root_joint = "<freejoint/>";  // MJCF inserted in the root body; "" welds it
   std::string world_xml;                    // MJCF appended to <worldbody>
+  std::string model_xml;                    // MJCF appended to <mujoco> (e.g. a <contact> section)
 };
 
 class MujocoUrdfLoader {
