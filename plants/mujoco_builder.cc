@@ -72,6 +72,7 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
     options.model_xml += "<pair geom1=\"braver_ground\" geom2=\"braver_ground\"/>";
   }
   options.model_xml += "</contact>";
+  options.fuse_fixed_links = !options.root_joint.empty();  // fewer bodies to step
   MujocoUrdfLoader loader(urdf_path_, model_, options);
   MjModelPtr model = loader.Release();
   mjModel* m = model.get();
@@ -112,12 +113,7 @@ MjModelPtr MujocoBuilder::Build(bool with_box) const {
   set_contact(ground, 0, 1);
   int pair = 0;
   for (const FootSphere& f : model_.feet()) {
-    const int b = mj_name2id(m, mjOBJ_BODY, f.link.c_str());
-    int geom = -1;
-    for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] == b && m->geom_type[g] == mjGEOM_SPHERE) geom = g;
-    }
-    if (geom < 0) throw std::runtime_error("MuJoCo has no sphere on the foot link '" + f.link + "'");
+    const int geom = MujocoUrdfLoader::FootGeom(*m, model_, f);
     set_contact(geom, 1, 0);
     // The foot's pair: the parameters MuJoCo mixes from the two geoms' (equal) ones.
     const int p = pair++;

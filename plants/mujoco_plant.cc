@@ -107,22 +107,16 @@ struct MujocoPlant::Impl {
       joint_q.push_back(mm->jnt_qposadr[j]);
       joint_v.push_back(mm->jnt_dofadr[j]);
     }
-    for (const FootSphere& f : model.feet()) {
-      const int b = mj_name2id(mm, mjOBJ_BODY, f.link.c_str());
-      int geom = -1;
-      for (int g = 0; g < mm->ngeom; ++g) {
-        if (mm->geom_bodyid[g] == b && mm->geom_type[g] == mjGEOM_SPHERE) geom = g;
-      }
-      foot_geom.push_back(geom);
-    }
+    for (const FootSphere& f : model.feet()) foot_geom.push_back(MujocoUrdfLoader::FootGeom(*mm, model, f));
     if (config.cart.enabled) {
       cart = mj_name2id(mm, mjOBJ_BODY, "braver_cart");
       const int j = mj_name2id(mm, mjOBJ_JOINT, "braver_cart_x");
       cart_q = mm->jnt_qposadr[j];
       cart_v = mm->jnt_dofadr[j];
     }
-    // Robot bodies: the URDF's links (MuJoCo keeps fixed links as bodies of their own).
-    robot_bodies = static_cast<int>(model.links().size());
+    // Robot bodies: 1 .. robot_bodies, the URDF's merged bodies (MujocoBuilder), or its links when
+    // the root is welded (then MuJoCo keeps fixed links as bodies of their own).
+    while (robot_bodies + 1 < mm->nbody && mm->body_rootid[robot_bodies + 1] == 1) ++robot_bodies;
     for (int b = 1; b <= robot_bodies; ++b) {
       body_mass.push_back(mm->body_mass[b]);
       body_com.push_back(Vec(mm->body_ipos + 3 * b));

@@ -13,8 +13,13 @@
 // good to ~1e-8 relative only: it is checked against the URDF link's tensor at 1e-6
 // (inertia_discrepancy()) and replaced by an accurate decomposition of the URDF's tensor.
 //
-// Numbering of the result: body 0 the world, bodies 1 .. robot_bodies() the URDF links (body 1
-// the root) in MuJoCo's order, then the bodies of world_xml; joint 0 the root joint (if any),
+// fuse_fixed_links: MuJoCo merges the links on fixed joints (fusestatic) in the reload, and the
+// merged bodies' poses, inertias, joints and foot spheres are then set from UrdfModel::bodies()
+// and feet() (full precision; the other geoms keep the saved MJCF's ~6 digits: they collide
+// with nothing in MujocoBuilder's models).
+//
+// Numbering of the result: body 0 the world, bodies 1 .. robot_bodies() the URDF links (or the
+// merged bodies; body 1 the root) in MuJoCo's order, then the bodies of world_xml; joint 0 the root joint (if any),
 // then the URDF's joints, then world_xml's; the world's geoms (world_xml's <geom>s directly in
 // <worldbody>) come first, then the robot's.
 #include <mujoco/mujoco.h>
@@ -39,6 +44,10 @@ struct MujocoUrdfOptions {
   std::string root_joint = "<freejoint/>";  // MJCF inserted in the root body; "" welds it
   std::string world_xml;                    // MJCF appended to <worldbody>
   std::string model_xml;                    // MJCF appended to <mujoco> (e.g. a <contact> section)
+  // true: the links on fixed joints are merged into their parent bodies (one MuJoCo body per
+  // UrdfModel::bodies() entry, the body's first link's name; fewer bodies to step). Needs a
+  // root joint (a welded root would be merged into the world).
+  bool fuse_fixed_links = false;
 };
 
 class MujocoUrdfLoader {
@@ -55,10 +64,17 @@ class MujocoUrdfLoader {
   // Largest relative difference of MuJoCo's own link inertia tensors from the URDF's.
   double inertia_discrepancy() const { return inertia_discrepancy_; }
 
+  // The sphere geom of foot `f` in `m` (a model of this loader): on f.link's body, or on its
+  // merged body, at f's centre within 0.1 mm. Throws std::runtime_error if there is none.
+  static int FootGeom(const mjModel& m, const UrdfModel& model, const FootSphere& f);
+
   // Loads MJCF (or URDF) text through a virtual file system; `name` ends in .xml or .urdf.
   static MjModelPtr LoadText(const std::string& name, const std::string& text);
 
  private:
+  // The reloaded merged bodies' fields from `model` (fuse_fixed_links).
+  void SetMergedBodies(const UrdfModel& model);
+
   MjModelPtr model_;
   int robot_bodies_ = 0;
   double inertia_discrepancy_ = 0.0;
