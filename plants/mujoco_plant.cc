@@ -299,23 +299,15 @@ struct MujocoPlant::Impl {
     mj_objectAcceleration(m, d, mjOBJ_XBODY, 1, acc, 0);  // includes -g (MuJoCo's world cacc)
     out.torso_angular_acceleration = Vec(acc);
     out.torso_linear_acceleration = Vec(acc + 3) + Vec(m->opt.gravity);
-    out.q.head<3>() = out.torso_position;
     Eigen::Quaterniond quat(out.torso_rotation);
     if (root_q >= 0 && config.gantry == Gantry::kNone) {
       quat = Eigen::Quaterniond(d->qpos[root_q + 3], d->qpos[root_q + 4], d->qpos[root_q + 5], d->qpos[root_q + 6]);
     }
-    out.q[3] = quat.w();
-    out.q[4] = quat.x();
-    out.q[5] = quat.y();
-    out.q[6] = quat.z();
-    out.v.head<3>() = out.torso_angular_velocity;
-    out.v.segment<3>(3) = out.torso_linear_velocity;
     for (int i = 0; i < n; ++i) {
       out.joint_positions[i] = d->qpos[joint_q[i]];
       out.joint_velocities[i] = d->qvel[joint_v[i]];
     }
-    out.q.tail(n) = out.joint_positions;
-    out.v.tail(n) = out.joint_velocities;
+    AssembleCoordinates(quat, &out);
     out.joint_torques = tau;
     if (d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number > 0) {
       // MuJoCo reset its state after a non-finite or huge value: report it as not finite.
@@ -356,32 +348,29 @@ struct MujocoPlant::Impl {
     out.com_velocity = com_vel / mass;
 
     const Eigen::Vector3d c = out.com_position;
-    Eigen::Vector3d f_ext = force;
-    const Eigen::Vector3d link_com = out.torso_position + out.torso_rotation * torso_com;
-    Eigen::Vector3d t_ext = torque + (link_com - c).cross(force);
+    Eigen::Vector3d rope_force = Eigen::Vector3d::Zero(), rope_point = Eigen::Vector3d::Zero();
     out.rope_tension = 0.0;
     out.rope_length = 0.0;
     if (cart >= 0) {
       const RopeEval e = EvalRope();
-      f_ext += e.rope.on_a;
-      t_ext += (e.torso_point - c).cross(e.rope.on_a);
+      rope_force = e.rope.on_a;
+      rope_point = e.torso_point;
       out.rope_tension = e.rope.tension;
       out.rope_length = e.rope.length;
       out.cart_position = e.cart_point;
       out.cart_velocity = e.cart_velocity;
     }
     out.box_attached = m == boxed_model.get() && boxed_model != nullptr;
+    Eigen::Matrix<double, 6, 1> box_reaction = Eigen::Matrix<double, 6, 1>::Zero();
     if (out.box_attached) {
       const Eigen::Vector3d r = out.torso_rotation * box.com;
       const Eigen::Vector3d& w = out.torso_angular_velocity;
       const Eigen::Vector3d a = out.torso_linear_acceleration + out.torso_angular_acceleration.cross(r) + w.cross(w.cross(r));
-      const Eigen::Matrix<double, 6, 1> reaction =
+      box_reaction =
           BoxReaction(box, gravity, out.torso_rotation, out.torso_position + r, a, w, out.torso_angular_acceleration, c);
-      f_ext += reaction.head<3>();
-      t_ext += reaction.tail<3>();
     }
-    out.external_wrench.head<3>() = f_ext;
-    out.external_wrench.tail<3>() = t_ext;
+    const Eigen::Vector3d link_com = out.torso_position + out.torso_rotation * torso_com;
+    out.external_wrench = ExternalWrenchAboutCom(force, torque, link_com, rope_force, rope_point, box_reaction, c);
   }
 };
 
@@ -410,15 +399,23 @@ Eigen::VectorXd MujocoPlant::StandingConfiguration(const Eigen::VectorXd& joint_
 const PlantState& MujocoPlant::state() const { return impl_->out; }
 
 // MuJoCo's energies of the current state (d holds its position and velocity stages after
-// SetState and AdvanceTo), computed on request: mjENBL_ENERGY would compute them every step.
-double MujocoPlant::KineticEnergy() const {
-  mj_energyVel(impl_->m, impl_->d);
-  return impl_->d->energy[1];
+// SetState and AdvanceTo), computed on request: with mjENBL_ENERGY set in the model MuJoCo
+// would compute them at every step, so it is set only around the call (the functions compute
+// nothing without it).
+namespace {
+double Energy(mjModel* m, mjData* d, void (*compute)(const mjModel*, mjData*), int index) {
+  const int flags = m->opt.enableflags;
+  m->opt.enableflags |= mjENBL_ENERGY;
+  compute(m, d);
+  m->opt.enableflags = flags;
+  return d->energy[index];
 }
+}  // namespace
+
+double MujocoPlant::KineticEnergy() const { return Energy(impl_->m, impl_->d, mj_energyVel, 1); }
 
 double MujocoPlant::PotentialEnergy() const {
-  mj_energyPos(impl_->m, impl_->d);
-  double e = impl_->d->energy[0];
+  double e = Energy(impl_->m, impl_->d, mj_energyPos, 0);
   if (impl_->cart >= 0) e += Rope(impl_->config.cart).PotentialEnergy(impl_->EvalRope().rope.length);
   return e;
 }

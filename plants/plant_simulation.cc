@@ -103,4 +103,27 @@ Eigen::Matrix<double, 6, 1> BoxReaction(const UrdfInertial& box, double gravity,
   return w;
 }
 
+void AssembleCoordinates(const Eigen::Quaterniond& torso, PlantState* out) {
+  const int n = static_cast<int>(out->joint_positions.size());
+  out->q.head<3>() = out->torso_position;
+  out->q[3] = torso.w();
+  out->q[4] = torso.x();
+  out->q[5] = torso.y();
+  out->q[6] = torso.z();
+  out->q.tail(n) = out->joint_positions;
+  out->v.head<3>() = out->torso_angular_velocity;
+  out->v.segment<3>(3) = out->torso_linear_velocity;
+  out->v.tail(n) = out->joint_velocities;
+}
+
+Eigen::Matrix<double, 6, 1> ExternalWrenchAboutCom(const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                                                   const Eigen::Vector3d& link_com, const Eigen::Vector3d& rope_force,
+                                                   const Eigen::Vector3d& rope_point,
+                                                   const Eigen::Matrix<double, 6, 1>& box, const Eigen::Vector3d& com) {
+  Eigen::Matrix<double, 6, 1> w;
+  w.head<3>() = force + rope_force + box.head<3>();
+  w.tail<3>() = torque + (link_com - com).cross(force) + (rope_point - com).cross(rope_force) + box.tail<3>();
+  return w;
+}
+
 }  // namespace braver

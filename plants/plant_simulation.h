@@ -16,6 +16,7 @@
 #include <memory>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "plants/plant_config.h"
 #include "plants/plant_state.h"
@@ -94,5 +95,18 @@ Eigen::Matrix<double, 6, 1> BoxReaction(const UrdfInertial& box, double gravity,
                                         const Eigen::Vector3d& p_box, const Eigen::Vector3d& a_box,
                                         const Eigen::Vector3d& omega, const Eigen::Vector3d& alpha,
                                         const Eigen::Vector3d& com);
+// The two engines' outputs from their own quantities:
+// out->q and out->v (the coordinates above) from out's torso_position, torso_angular_velocity,
+// torso_linear_velocity, joint_positions and joint_velocities, with the torso quaternion `torso`
+// (the free root's own coordinates, or that of torso_rotation on a gantry).
+void AssembleCoordinates(const Eigen::Quaterniond& torso, PlantState* out);
+// PlantState::external_wrench, [force (N); torque about the robot CoM `com` (N m)], world: the
+// commanded `force` and `torque` at the torso link's CoM `link_com`, the rope's pull
+// `rope_force` on the torso at `rope_point` (zero without a cart) and the box's reaction `box`
+// (BoxReaction; zero without the box), all world.
+Eigen::Matrix<double, 6, 1> ExternalWrenchAboutCom(const Eigen::Vector3d& force, const Eigen::Vector3d& torque,
+                                                   const Eigen::Vector3d& link_com, const Eigen::Vector3d& rope_force,
+                                                   const Eigen::Vector3d& rope_point,
+                                                   const Eigen::Matrix<double, 6, 1>& box, const Eigen::Vector3d& com);
 
 }  // namespace braver

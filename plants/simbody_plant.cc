@@ -502,24 +502,14 @@ struct SimbodyPlant::Impl {
     out.torso_linear_velocity = ToEigen(vel[1]);
     out.torso_angular_acceleration = ToEigen(acc[0]);
     out.torso_linear_acceleration = ToEigen(acc[1]);
-    out.q.head<3>() = out.torso_position;
-    if (config.gantry == Gantry::kNone) {
-      for (int i = 0; i < 4; ++i) out.q[3 + i] = s.getQ()[i];
-    } else {
-      const Eigen::Quaterniond quat(out.torso_rotation);
-      out.q[3] = quat.w();
-      out.q[4] = quat.x();
-      out.q[5] = quat.y();
-      out.q[6] = quat.z();
-    }
-    out.v.head<3>() = out.torso_angular_velocity;
-    out.v.segment<3>(3) = out.torso_linear_velocity;
+    const Eigen::Quaterniond quat = config.gantry == Gantry::kNone
+                                        ? Eigen::Quaterniond(s.getQ()[0], s.getQ()[1], s.getQ()[2], s.getQ()[3])
+                                        : Eigen::Quaterniond(out.torso_rotation);
     for (int i = 0; i < n; ++i) {
       out.joint_positions[i] = s.getQ()[w.robot.root_nq + i];
       out.joint_velocities[i] = s.getU()[w.robot.root_nu + i];
     }
-    out.q.tail(n) = out.joint_positions;
-    out.v.tail(n) = out.joint_velocities;
+    AssembleCoordinates(quat, &out);
     out.joint_torques = inputs.tau;
 
     for (size_t i = 0; i < fm.foot_body.size(); ++i) {
@@ -546,32 +536,29 @@ struct SimbodyPlant::Impl {
 
     // True external wrench about the robot CoM.
     const Eigen::Vector3d c = out.com_position;
-    Eigen::Vector3d force = inputs.force;
-    const Eigen::Vector3d torso_com = ToEigen(x * ToVec3(fm.torso_com));
-    Eigen::Vector3d torque = inputs.torque + (torso_com - c).cross(inputs.force);
+    Eigen::Vector3d rope_force = Eigen::Vector3d::Zero(), rope_point = Eigen::Vector3d::Zero();
     out.rope_tension = 0.0;
     out.rope_length = 0.0;
     if (w.cart.isValid()) {
       const RopeEval e = EvalRope(fm, w.matter, s);
-      force += e.rope.on_a;
-      torque += (ToEigen(e.torso_point) - c).cross(e.rope.on_a);
+      rope_force = e.rope.on_a;
+      rope_point = ToEigen(e.torso_point);
       out.rope_tension = e.rope.tension;
       out.rope_length = e.rope.length;
       out.cart_position = ToEigen(e.cart_point);
       out.cart_velocity = ToEigen(e.cart_velocity);
     }
     out.box_attached = &w == boxed.get();
+    Eigen::Matrix<double, 6, 1> box_reaction = Eigen::Matrix<double, 6, 1>::Zero();
     if (out.box_attached) {
       const Eigen::Vector3d p = ToEigen(x * ToVec3(box.com));
       const Eigen::Vector3d a = ToEigen(torso.findStationAccelerationInGround(s, ToVec3(box.com)));
-      const Eigen::Matrix<double, 6, 1> reaction =
-          BoxReaction(box, fm.gravity, out.torso_rotation, p, a, out.torso_angular_velocity,
-                      out.torso_angular_acceleration, c);
-      force += reaction.head<3>();
-      torque += reaction.tail<3>();
+      box_reaction = BoxReaction(box, fm.gravity, out.torso_rotation, p, a, out.torso_angular_velocity,
+                                 out.torso_angular_acceleration, c);
     }
-    out.external_wrench.head<3>() = force;
-    out.external_wrench.tail<3>() = torque;
+    const Eigen::Vector3d torso_com = ToEigen(x * ToVec3(fm.torso_com));
+    out.external_wrench =
+        ExternalWrenchAboutCom(inputs.force, inputs.torque, torso_com, rope_force, rope_point, box_reaction, c);
   }
 };
 

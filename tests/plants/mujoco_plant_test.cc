@@ -67,6 +67,28 @@ TEST(MujocoPlantTest, AgreesWithSimbodyInFlight) {
   }
 }
 
+// The energies are computed on request (not at every step): those of the state just set or
+// reached. A pure translation at v: kinetic 1/2 M |v|^2; potential M g z_com.
+TEST(MujocoPlantTest, EnergiesAreThoseOfTheCurrentState) {
+  PlantConfig config = Mujoco();
+  config.contact.enabled = false;
+  MujocoPlant plant(config);
+  const double mass = plant.model().total_mass();
+  Eigen::VectorXd q = plant.StandingConfiguration(Stance(), 0.3);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(12);
+  v.segment<3>(3) << 0.4, -0.2, 1.5;  // m/s
+  plant.SetState(0.0, q, v);
+  EXPECT_NEAR(plant.KineticEnergy(), 0.5 * mass * v.segment<3>(3).squaredNorm(), 1e-12);
+  EXPECT_NEAR(plant.PotentialEnergy(), mass * kG * plant.state().com_position.z(), 1e-12);
+  // In free flight without torques: ballistic, so at t the CoM is at z0 + vz t - g t^2 / 2.
+  const double z0 = plant.state().com_position.z();
+  plant.AdvanceTo(0.1);
+  EXPECT_NEAR(plant.PotentialEnergy(), mass * kG * plant.state().com_position.z(), 1e-12);
+  EXPECT_NEAR(plant.state().com_position.z(), z0 + 1.5 * 0.1 - 0.5 * kG * 0.01, 1e-3);
+  const Eigen::Vector3d vc = plant.state().com_velocity;
+  EXPECT_NEAR(plant.KineticEnergy(), 0.5 * mass * vc.squaredNorm(), 1e-9);
+}
+
 TEST(MujocoPlantTest, BadConfigIsAnInputError) {
   PlantConfig config = Mujoco();
   config.integrator.kind = PlantIntegrator::kRungeKuttaMerson;
