@@ -90,11 +90,13 @@ struct MujocoPlant::Impl {
     bare_model = builder.Build(false);
     bare_data.reset(mj_makeData(bare_model.get()));
     mj_setConst(bare_model.get(), bare_data.get());
+    MujocoUrdfLoader::KeepFootWeights(model, bare_model.get(), bare_data.get());
     if (config.box.enabled) {
       box = BoxInertial(config.box);
       boxed_model = builder.Build(true);
       boxed_data.reset(mj_makeData(boxed_model.get()));
       mj_setConst(boxed_model.get(), boxed_data.get());
+      MujocoUrdfLoader::KeepFootWeights(model, boxed_model.get(), boxed_data.get());
     }
     const mjModel* mm = bare_model.get();
     if (config.gantry != Gantry::kFixedTorso) {

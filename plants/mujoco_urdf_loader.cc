@@ -185,6 +185,24 @@ int MujocoUrdfLoader::FootGeom(const mjModel& m, const UrdfModel& model, const F
   return geom;
 }
 
+void MujocoUrdfLoader::KeepFootWeights(const UrdfModel& model, mjModel* m, mjData* d) {
+  mju_copy(d->qpos, m->qpos0, m->nq);
+  mj_fwdPosition(m, d);
+  std::vector<mjtNum> jac(3 * m->nv), minv_jac(3 * m->nv);
+  for (const FootSphere& f : model.feet()) {
+    if (mj_name2id(m, mjOBJ_BODY, f.link.c_str()) >= 0) continue;  // a body of its own
+    int link = 0;
+    while (model.links()[link].name != f.link) ++link;
+    const int b = m->geom_bodyid[FootGeom(*m, model, f)];
+    const Eigen::Vector3d com_local = model.link_in_body(link) * model.links()[link].inertial.com;
+    Eigen::Vector3d com;
+    mj_local2Global(d, com.data(), nullptr, com_local.data(), nullptr, b, 0);
+    mj_jac(m, d, jac.data(), nullptr, com.data(), b);
+    for (int r = 0; r < 3; ++r) mj_solveM(m, d, minv_jac.data() + r * m->nv, jac.data() + r * m->nv, 1);
+    m->body_invweight0[2 * b] = mju_dot(jac.data(), minv_jac.data(), 3 * m->nv) / 3.0;
+  }
+}
+
 void MujocoUrdfLoader::SetMergedBodies(const UrdfModel& model) {
   mjModel* m = model_.get();
   const std::vector<UrdfBody>& bodies = model.bodies();

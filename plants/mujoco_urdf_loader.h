@@ -68,6 +68,14 @@ class MujocoUrdfLoader {
   // merged body, at f's centre within 0.1 mm. Throws std::runtime_error if there is none.
   static int FootGeom(const mjModel& m, const UrdfModel& model, const FootSphere& f);
 
+  // To call after mj_setConst on a fuse_fixed_links model. MuJoCo's contact softness depends on
+  // the body a contact is on: its regularizer scales with body_invweight0, the body's
+  // translational mobility at qpos0 (trace(J M^-1 J') / 3, J the Jacobian of the body's CoM). A
+  // foot link merged into its parent gets back the weight it has as a body of its own (at its
+  // own CoM), so that merging leaves the contacts as they are (the merged body's weight, at the
+  // merged CoM, is 2.5x smaller on BRAVER's shanks: its feet would sink 0.30 mm instead of 0.55).
+  static void KeepFootWeights(const UrdfModel& model, mjModel* m, mjData* d);
+
   // Loads MJCF (or URDF) text through a virtual file system; `name` ends in .xml or .urdf.
   static MjModelPtr LoadText(const std::string& name, const std::string& text);
 

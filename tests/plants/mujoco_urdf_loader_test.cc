@@ -1,7 +1,8 @@
 // MujocoUrdfLoader: merging the links on fixed joints (fuse_fixed_links, what MujocoPlant steps)
 // leaves the dynamics as they are: against the unmerged model (every URDF link a MuJoCo body,
 // MuJoCo's own composition of the fixed joints), the mass matrix, the bias forces and the foot
-// spheres' positions agree at random states, on every test URDF.
+// spheres' positions agree at random states, and so do the feet's contact weights
+// (KeepFootWeights), on every test URDF.
 #include "plants/mujoco_urdf_loader.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +34,7 @@ Engine Load(const std::string& path, const UrdfModel& urdf, bool fuse) {
   e.model = loader.Release();
   e.data.reset(mj_makeData(e.model.get()));
   mj_setConst(e.model.get(), e.data.get());
+  if (fuse) MujocoUrdfLoader::KeepFootWeights(urdf, e.model.get(), e.data.get());
   return e;
 }
 
@@ -85,6 +87,10 @@ TEST_P(MergedLinksTest, DynamicsAreThoseOfTheUnmergedModel) {
         worst_foot = std::max(worst_foot, std::abs(links.data->geom_xpos[3 * gl + i] - merged.data->geom_xpos[3 * gm + i]));
       }
       EXPECT_DOUBLE_EQ(mm->geom_size[3 * gm], f.radius);
+      // The contacts' softness: the foot's weight as MuJoCo computes it for the unmerged model.
+      const int bl = ml->geom_bodyid[gl], bm = mm->geom_bodyid[gm];
+      EXPECT_NEAR(mm->body_invweight0[2 * bm], ml->body_invweight0[2 * bl], 1e-12 * ml->body_invweight0[2 * bl]);
+      EXPECT_NEAR(mm->body_invweight0[2 * bm + 1], ml->body_invweight0[2 * bl + 1], 1e-12 * ml->body_invweight0[2 * bl + 1]);
     }
   }
   std::printf("%s: merged vs unmerged max |dM| %.2e, |d bias| %.2e, |d foot| %.2e m\n", GetParam().c_str(), worst_m,
