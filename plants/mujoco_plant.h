@@ -4,7 +4,7 @@
 // (plants/plant_simulation.h); the model is built by MujocoBuilder from the same URDF.
 //
 // What differs from SimbodyPlant
-//   Contact: MuJoCo's soft constraint contact (MujocoContactConfig: solref, solimp; pyramidal
+//   Contact: MuJoCo's soft constraint contact (MujocoContactConfig: solref, solimp; elliptic
 //     cone by default, friction ContactConfig::friction) solved at every step by MuJoCo's
 //     convex solver, instead of the explicit Hunt-Crossley force with an elastic friction
 //     anchor. Contact forces act at the middle of the penetration (the sphere's lowest point
