@@ -185,6 +185,37 @@ INSTANTIATE_TEST_SUITE_P(EnginesAndModels, AccelerationTest,
                          ::testing::Combine(::testing::Values(PlantEngine::kSimbody, PlantEngine::kMujoco),
                                             ::testing::Values("braver.urdf", "test_biped.urdf", "test_hopper.urdf")));
 
+// The engines' shared output helpers against closed forms.
+TEST(PlantOutputHelpers, ExternalWrenchIsEveryForceMovedToTheCom) {
+  const Eigen::Vector3d c(0.1, -0.2, 0.4), link_com(0.3, 0.0, 0.5), rope_point(-0.1, 0.0, 0.45);
+  const Eigen::Vector3d f(2.0, -1.0, 3.0), t(0.1, 0.2, -0.3), rope(-5.0, 0.0, 1.0);
+  Eigen::Matrix<double, 6, 1> box;
+  box << 0.0, 0.0, -9.81, 0.05, -0.02, 0.0;
+  const Eigen::Matrix<double, 6, 1> w = ExternalWrenchAboutCom(f, t, link_com, rope, rope_point, box, c);
+  // f at (0.2, 0.2, 0.1) from c: r x f = (0.2*3 - 0.1*-1, 0.1*2 - 0.2*3, 0.2*-1 - 0.2*2) = (0.7, -0.4, -0.6);
+  // rope at (-0.2, 0.2, 0.05): r x rope = (0.2*1 - 0.05*0, 0.05*-5 - -0.2*1, -0.2*0 - 0.2*-5) = (0.2, -0.05, 1.0).
+  EXPECT_NEAR((w.head<3>() - Eigen::Vector3d(-3.0, -1.0, 4.0 - 9.81)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((w.tail<3>() - Eigen::Vector3d(0.1 + 0.7 + 0.2 + 0.05, 0.2 - 0.4 - 0.05 - 0.02, -0.3 - 0.6 + 1.0)).norm(), 0.0,
+              1e-15);
+}
+
+TEST(PlantOutputHelpers, CoordinatesAreTorsoThenJoints) {
+  PlantState s;
+  s.torso_position = Eigen::Vector3d(1, 2, 3);
+  s.torso_angular_velocity = Eigen::Vector3d(4, 5, 6);
+  s.torso_linear_velocity = Eigen::Vector3d(7, 8, 9);
+  s.joint_positions = Eigen::Vector2d(10, 11);
+  s.joint_velocities = Eigen::Vector2d(12, 13);
+  s.q = Eigen::VectorXd::Zero(9);
+  s.v = Eigen::VectorXd::Zero(8);
+  AssembleCoordinates(Eigen::Quaterniond(0.5, -0.5, 0.5, -0.5), &s);
+  Eigen::VectorXd q(9), v(8);
+  q << 1, 2, 3, 0.5, -0.5, 0.5, -0.5, 10, 11;
+  v << 4, 5, 6, 7, 8, 9, 12, 13;
+  EXPECT_EQ(s.q, q);
+  EXPECT_EQ(s.v, v);
+}
+
 TEST_P(PlantSimulationTest, TorquesAreClampedToEffortLimits) {
   const auto plant = MakePlantSimulation(Config());
   Eigen::VectorXd tau(6);
