@@ -114,6 +114,10 @@ SimResult RealtimePacer::AdvanceTo(double t) {
   timespec previous_start{};
   SimResult r;
   r.time = sim_.time();
+  // Nothing writes to the context between the samples of this loop: each sample's first tick
+  // reuses the outputs the previous sample ended with (Simulator::set_reuse_outputs).
+  const bool reuse = sim_.reuse_outputs();
+  sim_.set_reuse_outputs(true);
   for (long i = 0; k < end && samples_ < capacity_; ++k, ++i) {
     const timespec deadline = Add(t0, i * period_ns);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &deadline, nullptr) == EINTR) {
@@ -129,6 +133,7 @@ SimResult RealtimePacer::AdvanceTo(double t) {
     ++samples_;
     if (r.stopped) break;
   }
+  sim_.set_reuse_outputs(reuse);
   wall_ += MicrosBetween(t0, Now()) * 1e-6;
   return r;
 }

@@ -49,6 +49,7 @@ void Simulator::Initialize() {
   for (int l = 0; l < context_.num_leaves(); ++l) context_.leaf(l).system().Initialize(context_.leaf(l));
   SetActive();
   EvalOutputs();
+  evaluated_tick_ = 0;
   result_ = SimResult{};
   initialized_ = true;
 }
@@ -59,7 +60,7 @@ SimResult Simulator::AdvanceTo(double t) {
   const long target = std::lround(t / h_);
   while (tick_ < target) {
     SetActive();
-    EvalOutputs();
+    if (!reuse_outputs_ || tick_ != evaluated_tick_) EvalOutputs();
     for (const Stop& s : stops_) {
       if (tick_ % s.every != 0) continue;
       if (auto reason = s.check(context_)) {
@@ -76,6 +77,7 @@ SimResult Simulator::AdvanceTo(double t) {
   // the next tick gives the same values).
   SetActive();
   EvalOutputs();
+  evaluated_tick_ = tick_;
   result_.time = context_.time();
   result_.ticks = tick_;
   return result_;

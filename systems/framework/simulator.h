@@ -43,7 +43,21 @@ class Simulator {
   // diagram is not fed (DiagramContext::CheckInputsFed).
   void Initialize();
   // Steps until time t (rounded to the nearest base step) or until a stop condition fires.
+  // Ends by computing the outputs at the time reached (for the caller to read); by default the
+  // next call computes that tick's outputs once more before its stop checks and updates, so that
+  // inputs fixed or states written between calls take effect at that tick.
   SimResult AdvanceTo(double t);
+  // on: the caller promises that nothing writes to the context (fixed inputs, states, scratch)
+  // between AdvanceTo calls; a call that starts at the tick where the last one ended then uses
+  // that call's final outputs instead of computing them again (one evaluation of every sampled
+  // block saved per call: half the work when stepping one sample per call, as the real-time
+  // pacer does). Results are those of one AdvanceTo over the whole stretch. Either setting
+  // forgets the last evaluation, so the next call computes its first tick's outputs.
+  void set_reuse_outputs(bool on) {
+    reuse_outputs_ = on;
+    evaluated_tick_ = -1;
+  }
+  bool reuse_outputs() const { return reuse_outputs_; }
 
  private:
   struct Eval {
@@ -70,6 +84,8 @@ class Simulator {
   double h_;
   long tick_ = 0;
   bool initialized_ = false;
+  bool reuse_outputs_ = false;
+  long evaluated_tick_ = -1;  // tick of the last final evaluation of AdvanceTo or Initialize
   std::vector<long> group_period_;
   std::vector<char> active_;
   std::vector<Eval> evals_;

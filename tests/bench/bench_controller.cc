@@ -3,6 +3,9 @@
 //     trunk planner QP, whole-body planner, KinWBC, torque QP, joint feedback) on states recorded
 //     from a walking run; counters median_us and p99_us over all ticks timed (wall clock), and
 //     median_cpu_us, p99_cpu_us (this thread's CPU time: what a loaded machine leaves of it).
+//     Each timed sample is Simulator::AdvanceTo by one tick with set_reuse_outputs(true): one
+//     evaluation of the controller. /reeval:1 leaves it off, as these figures were taken before
+//     (the tick's outputs computed at the end of a call and again at the start of the next).
 //   BM_ControllerTickRatio: the same ticks on two controllers stepped alternately, one on the
 //     fixed-size task algebra and the reduced torque QP (today's path), one on the reference
 //     path of before issue 18 (reference_path.h); counters per path and old_over_new_median|p99
@@ -21,6 +24,7 @@
 #include <chrono>
 #include <ctime>
 #include <memory>
+#include <string>
 
 #include "diagrams/state_replay.h"
 #include "diagrams/walk_loop.h"
@@ -81,6 +85,7 @@ void BM_ControllerTick(benchmark::State& state) {
   Replay r = BuildReplay();
   Simulator sim(*r.diagram);
   sim.AdvanceTo(1.0);  // warm-up
+  sim.set_reuse_outputs(state.range(1) == 0);
   std::vector<double> us, cpu;
   us.reserve(1 << 20);
   cpu.reserve(1 << 20);
@@ -90,7 +95,8 @@ void BM_ControllerTick(benchmark::State& state) {
     TimeTick(sim, t, &us, &cpu);
   }
   SetControllerReferencePath(false);
-  state.SetLabel(state.range(0) ? "reference (before)" : "fixed-size (now)");
+  state.SetLabel(std::string(state.range(0) ? "reference (before)" : "fixed-size (now)") +
+                 (state.range(1) ? ", each tick evaluated twice (as measured before)" : ""));
   state.counters["median_us"] = Percentile(us, 0.5);
   state.counters["p99_us"] = Percentile(us, 0.99);
   state.counters["median_cpu_us"] = Percentile(cpu, 0.5);
@@ -101,9 +107,11 @@ void BM_ControllerTickRatio(benchmark::State& state) {
   Replay now = BuildReplay(), before = BuildReplay();
   Simulator sim_now(*now.diagram);
   sim_now.AdvanceTo(1.0);
+  sim_now.set_reuse_outputs(true);
   SetControllerReferencePath(true);  // the old torque QP's sizes, from the context's creation
   Simulator sim_before(*before.diagram);
   sim_before.AdvanceTo(1.0);
+  sim_before.set_reuse_outputs(true);
   std::vector<double> wall[2], cpu[2];
   double t = sim_now.time();
   for (auto _ : state) {
@@ -222,7 +230,7 @@ using braver::BM_ControllerTick;
 using braver::BM_ControllerTickRatio;
 using braver::BM_TorqueQp;
 using braver::BM_TorqueQpRatio;
-BENCHMARK(BM_ControllerTick)->ArgName("reference")->Arg(0)->Arg(1)->Iterations(2500)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerTick)->ArgNames({"reference", "reeval"})->Args({0, 0})->Args({1, 0})->Args({0, 1})->Iterations(2500)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControllerTickRatio)->Iterations(2500)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TorqueQp, dense, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, true)->Unit(benchmark::kMicrosecond)->MinTime(1.0);

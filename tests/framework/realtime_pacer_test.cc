@@ -72,6 +72,23 @@ TEST(RealtimePacer, SamplesWaitForTheirDeadlinesAndSimulateAsUnpaced) {
 
 // A 12 ms stall inside one 2 ms sample: that sample misses its deadline, and the next ones,
 // started late, are still all run (none skipped).
+// One sample per Simulator::AdvanceTo: the pacer promises not to touch the context between
+// its samples, so each sample is evaluated once (Initialize, 25 samples, none twice), and the
+// caller's setting is restored afterwards.
+TEST(RealtimePacer, EachSampleIsEvaluatedOnce) {
+  DiagramBuilder b("paced");
+  auto& clock = b.Add<test::CountingClock>("clock", 2e-3);
+  auto& acc = b.Add<test::Accumulate>("acc", 2e-3);
+  b.Connect(clock.y, acc.u);
+  auto d = b.Build();
+  Simulator sim(*d);
+  RealtimePacer pacer(sim, RealtimeOptions{}, 0.05);
+  pacer.AdvanceTo(0.05);
+  EXPECT_EQ(clock.evaluations, 1 + 25);
+  EXPECT_FALSE(sim.reuse_outputs());
+  EXPECT_DOUBLE_EQ(sim.context().Get(acc.y), 2e-3 * 24 * 25 / 2);
+}
+
 TEST(RealtimePacer, AnOverrunIsAMissAndNoSampleIsSkipped) {
   Rig rig(0.05);
   Simulator sim(*rig.diagram);

@@ -95,5 +95,51 @@ TEST(Simulator, AdvanceInPiecesEqualsOneStretch) {
   EXPECT_EQ(one.context().Get(acc.y), pieces.context().Get(acc.y));
 }
 
+// Stepping one 2 ms sample per call: by default each call computes its first tick's outputs
+// again (201 evaluations for 100 samples: Initialize, then 2 per call); with reuse, once per
+// sample (101), and the accumulated result equals the one of a single call over the stretch.
+TEST(Simulator, ReuseOutputsEvaluatesEachSampleOnce) {
+  for (bool reuse : {false, true}) {
+    DiagramBuilder b("top");
+    auto& clock = b.Add<test::CountingClock>("clock", 2e-3);
+    auto& acc = b.Add<test::Accumulate>("acc", 2e-3);
+    b.Connect(clock.y, acc.u);
+    auto d = b.Build();
+    Simulator one(*d), pieces(*d);
+    one.AdvanceTo(0.2);
+    const long single = clock.evaluations;
+    EXPECT_EQ(single, 1 + 100 + 1) << "Initialize, 100 samples, the final time";
+    pieces.set_reuse_outputs(reuse);
+    EXPECT_EQ(pieces.reuse_outputs(), reuse);
+    for (int k = 1; k <= 100; ++k) pieces.AdvanceTo(2e-3 * k);
+    EXPECT_EQ(clock.evaluations - single, reuse ? 1 + 100 : 1 + 2 * 100) << "reuse " << reuse;
+    EXPECT_EQ(pieces.context().Get(acc.y), one.context().Get(acc.y));
+    EXPECT_EQ(pieces.context().Get(clock.y), 0.2);
+  }
+}
+
+// The default keeps the contract that an input fixed between calls takes effect at the tick
+// where the next call starts (the update there sees it through the feedthrough block); with
+// reuse that tick keeps the outputs computed before the change: set_reuse_outputs(true) is the
+// caller's promise not to write between calls.
+TEST(Simulator, InputFixedBetweenCallsTakesEffectAtOnceUnlessReused) {
+  for (bool reuse : {false, true}) {
+    DiagramBuilder b("top");
+    auto& pass = b.Add<test::Scale>("pass", 1.0);
+    auto& acc = b.Add<test::Accumulate>("acc", 0.5e-3);
+    b.Connect(pass.y, acc.u);
+    b.ExportInput(pass.u, "u");
+    auto d = b.Build();
+    Simulator sim(*d);
+    sim.set_reuse_outputs(reuse);
+    double& u = *static_cast<double*>(sim.context().FixExportedInput(0).raw());
+    u = 1.0;
+    sim.AdvanceTo(1e-3);  // ticks 0, 1 add 1 each
+    u = 10.0;
+    sim.AdvanceTo(2e-3);  // ticks 2, 3 add 10 each (reuse: tick 2 still adds 1)
+    EXPECT_EQ(sim.context().Get(acc.y), reuse ? 13.0 : 22.0) << "reuse " << reuse;
+  }
+}
+
 }  // namespace
 }  // namespace braver

@@ -77,6 +77,21 @@ class VectorClock : public System {
   OutputPort<Eigen::Matrix<double, N, 1>> y;
 };
 
+// y = t at its period, counting its evaluations (a mutable counter the test reads).
+class CountingClock : public System {
+ public:
+  CountingClock(std::string name, double period) : System(std::move(name)) {
+    y = DeclareOutput<double>("y", "s", &CountingClock::Calc, {});
+    DeclarePeriod(period);
+  }
+  void Calc(const Context& c, double* out) const {
+    ++evaluations;
+    *out = c.time();
+  }
+  OutputPort<double> y;
+  mutable long evaluations = 0;
+};
+
 // Records the input seen at each of its samples into a preallocated buffer.
 class Recorder : public System {
  public:
