@@ -117,9 +117,26 @@ bool DenseQpSolver::Factorize(const QpProblem& p) {
     L_(j, j) = std::sqrt(pivot);
     L_.col(j).tail(below - 1) /= L_(j, j);
   }
-  J_.setIdentity();  // J = L^-T solves L' J = I
-  L_.triangularView<Eigen::Lower>().transpose().solveInPlace(J_);
+  InvertTransposedFactor();
   return true;
+}
+
+// J = L^-T, upper triangular: column j solves L' J_j = e_j by back substitution,
+// J(j, j) = 1 / L(j, j), J(i, j) = -L(i+1:j, i)' J(i+1:j, j) / L(i, i) for i = j-1, ..., 0
+// (contiguous dot products in both column-major matrices: at these sizes, 6 to 40, faster than
+// Eigen's blocked triangular solve with its packing).
+void DenseQpSolver::InvertTransposedFactor() {
+  J_.setZero();
+  for (int j = 0; j < n_; ++j) {
+    double* x = J_.col(j).data();
+    x[j] = 1.0 / L_(j, j);
+    for (int i = j - 1; i >= 0; --i) {
+      const double* l = L_.col(i).data();
+      double sum = 0.0;
+      for (int k = i + 1; k <= j; ++k) sum += l[k] * x[k];
+      x[i] = -sum / l[i];
+    }
+  }
 }
 
 void DenseQpSolver::ComputeRowNorms(const QpProblem& p) {

@@ -99,6 +99,7 @@ class DenseQpSolver final : public QpSolver {
 
   QpStatus Fail(QpStatus status, const char* message);
   bool Factorize(const QpProblem& p);
+  void InvertTransposedFactor();
   void ComputeRowNorms(const QpProblem& p);
   void StartUnconstrained(const QpProblem& p);
   bool AddEqualities(const QpProblem& p);
