@@ -1,5 +1,6 @@
 #include "systems/controllers/whole_body_planner.h"
 
+#include "systems/controllers/spd_inverse.h"
 #include "systems/controllers/task_hierarchy.h"
 #include "systems/controllers/trunk_planner.h"
 
@@ -68,7 +69,8 @@ void WholeBodyPlanner::CalcQdd(const Context& ctx, Vector12d* out) const {
   Task tasks[4];
   const int n = FillTasks(m, ctx.input(gait_), ctx.input(body_), ctx.input(swing_), gains_, tasks);
   const Matrix12d M = m.mass_matrix();
-  const Matrix12d Minv = M.llt().solve(Matrix12d::Identity());
+  Matrix12d Minv;
+  if (ControllerReferencePath() || !SpdInverse<12>(M, &Minv)) Minv = M.llt().solve(Matrix12d::Identity());
   const Vector12d qdd = TaskHierarchy::Accelerations(tasks, n, Minv, gains_.damping);
   *out = qdd;
 }
