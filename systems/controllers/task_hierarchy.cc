@@ -28,15 +28,17 @@ Gram<R> TruncatedInverse(const Gram<R>& G, double rel) {
 }
 
 // One step of the recursion for a task of R rows; targets[k] and x[k] for k < count.
+// `first`: N is still the identity (no task above), so J N = J and N B G^+ = B G^+ exactly
+// (products with an identity are exact in floating point) and are not formed.
 template <int R>
-void Step(const TaskJacobian& J_task, const Matrix12d* Minv, double damping, bool last, Matrix12d* N,
-          int count, const Eigen::Matrix<double, R, 1>* targets, Vector12d* const* x) {
+void Step(const TaskJacobian& J_task, const Matrix12d* Minv, double damping, bool last, bool first,
+          Matrix12d* N, int count, const Eigen::Matrix<double, R, 1>* targets, Vector12d* const* x) {
   using Jac = Eigen::Matrix<double, R, kNv>;
   using Inv = Eigen::Matrix<double, kNv, R>;
   const Jac J = J_task;
   // lazyProduct: coefficient-based products, unrolled at these sizes (Eigen would otherwise
   // take its blocked GEMM, with packing, for products whose sizes sum past 20).
-  const Jac Jpre = J.lazyProduct(*N);
+  const Jac Jpre = first ? J : Jac(J.lazyProduct(*N));
   Inv B;
   if (Minv) {
     B = Minv->lazyProduct(Jpre.transpose());
@@ -53,7 +55,7 @@ void Step(const TaskJacobian& J_task, const Matrix12d* Minv, double damping, boo
   }
   if (last) return;
   const Inv BG = B.lazyProduct(TruncatedInverse<R>(G, TaskHierarchy::kTruncation));
-  const Inv NB = N->lazyProduct(BG);
+  const Inv NB = first ? BG : Inv(N->lazyProduct(BG));
   *N -= NB.lazyProduct(Jpre);
 }
 
@@ -119,16 +121,18 @@ Vector12d TaskHierarchy::Accelerations(const Task* tasks, int n, const Matrix12d
   Matrix12d N = Matrix12d::Identity();
   Vector12d* x[1] = {&qdd};
   const int last = LastTask(tasks, n);
+  bool first = true;
   for (int i = 0; i <= last; ++i) {
     const Task& t = tasks[i];
     if (t.J.rows() == 0) continue;
     if (t.J.rows() == 3) {
       const Eigen::Vector3d target = i == 0 ? Eigen::Vector3d(-t.Jdot_v) : Eigen::Vector3d(t.xdd - t.Jdot_v);
-      Step<3>(t.J, &Minv, damping, i == last, &N, 1, &target, x);
+      Step<3>(t.J, &Minv, damping, i == last, first, &N, 1, &target, x);
     } else {
       const Vector6d target = i == 0 ? Vector6d(-t.Jdot_v) : Vector6d(t.xdd - t.Jdot_v);
-      Step<6>(t.J, &Minv, damping, i == last, &N, 1, &target, x);
+      Step<6>(t.J, &Minv, damping, i == last, first, &N, 1, &target, x);
     }
+    first = false;
   }
   return qdd;
 }
@@ -140,18 +144,20 @@ void TaskHierarchy::Kinematics(const Task* tasks, int n, double damping, Vector1
   Matrix12d N = Matrix12d::Identity();
   Vector12d* x[2] = {dq, qdot};
   const int last = LastTask(tasks, n);
+  bool first = true;
   for (int i = 0; i <= last; ++i) {
     const Task& t = tasks[i];
     if (t.J.rows() == 0) continue;
     if (t.J.rows() == 3) {
       const Eigen::Vector3d targets[2] = {i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(t.error),
                                           i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(t.xd)};
-      Step<3>(t.J, nullptr, damping, i == last, &N, 2, targets, x);
+      Step<3>(t.J, nullptr, damping, i == last, first, &N, 2, targets, x);
     } else {
       const Vector6d targets[2] = {i == 0 ? Vector6d::Zero() : Vector6d(t.error),
                                    i == 0 ? Vector6d::Zero() : Vector6d(t.xd)};
-      Step<6>(t.J, nullptr, damping, i == last, &N, 2, targets, x);
+      Step<6>(t.J, nullptr, damping, i == last, first, &N, 2, targets, x);
     }
+    first = false;
   }
 }
 
