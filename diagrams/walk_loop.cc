@@ -121,6 +121,26 @@ class StatePv final : public System {
   }
 };
 
+// The attitude and angular velocity of a RobotState: roll, pitch, yaw (ZYX, rad) of its
+// quaternion and its angular velocity (rad/s, world): what the controller receives.
+class StateAttitude final : public System {
+ public:
+  StateAttitude(std::string name, double period) : System(std::move(name)) {
+    DeclarePeriod(period);
+    in_ = DeclareInput<RobotState>("state");
+    out_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("attitude", "rad, rad/s", &StateAttitude::Calc, {in_.index});
+  }
+  std::string kind() const override { return "StateAttitude"; }
+  InputPort<RobotState> in_;
+  OutputPort<Eigen::Matrix<double, 6, 1>> out_;
+
+ private:
+  void Calc(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
+    const RobotState& x = c.input(in_);
+    *out << RollPitchYaw(x.q[3], x.q[4], x.q[5], x.q[6]), x.v.head<3>();
+  }
+};
+
 // A system name from an observer's log name ('.' is not allowed in system names).
 std::string SystemName(std::string name) {
   for (char& c : name)
@@ -198,14 +218,24 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
     b.Connect(imu_out, dropout.in());
     imu_out = dropout.out();
   }
+  const MahonyFilter* attitude_filter = nullptr;
   if (o.attitude == "mahony") {
     MahonyFilterConfig mc = o.mahony;
     mc.period_s = T;
     mc.gravity = o.imu.gravity;
     auto& attitude = b.Add<MahonyFilter>("attitude_filter", mc);
+    attitude_filter = &attitude;
     b.Connect(imu_out, attitude.imu_in());
+    std::vector<std::string> imu_cols, imu_units;  // what the filter gets (after the dropout)
+    for (int i = 0; i < 10; ++i) {
+      imu_cols.push_back(std::string("imu_") + kImuLogSuffixes[i]);
+      imu_units.push_back(kImuLogUnits[i]);
+    }
+    b.Connect(imu_out, log.AddChannel<ImuSample>("imu", imu_cols, imu_units));
     imu_out = attitude.imu();
     b.Connect(attitude.health(), log.AddChannel<EstimatorHealth>("health_attitude", {"attitude_valid", "attitude_bad_samples", "attitude_singular"}));
+    b.Connect(attitude.bias(), log.AddChannel<Eigen::Vector3d>("attitude_bias", {"attitude_bias_x", "attitude_bias_y", "attitude_bias_z"},
+                                                               {"rad/s", "rad/s", "rad/s"}));
   }
   OutputPort<JointSample> joints_out = encoders.sample();
   if (o.encoder_stuck_joint >= 0) {
@@ -215,6 +245,7 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   }
   auto& base = b.Add<BaseStateEstimator>("base_state_estimator", *loop.model);
   base_ptr = &base;
+  if (attitude_filter) b.Connect(base.state(), attitude_filter->state_in());  // the velocity aid
   b.Connect(imu_out, base.imu());
   b.Connect(joints_out, base.joints());
   b.Connect(base.health(), log.AddChannel<EstimatorHealth>("health_base", {"base_est_valid", "base_est_bad_samples", "base_est_singular"}));
@@ -347,6 +378,10 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   auto& pv = b.Add<StatePv>("state_estimate", T);
   b.Connect(base_ptr->state(), pv.in_);
   b.Connect(pv.out_, log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
+  auto& att = b.Add<StateAttitude>("state_estimate_attitude", T);
+  b.Connect(base_ptr->state(), att.in_);
+  b.Connect(att.out_, log.AddChannel<V6>("base_est_attitude", Cols("base_est_", {"roll", "pitch", "yaw", "wx", "wy", "wz"}),
+                                         {"rad", "rad", "rad", "rad/s", "rad/s", "rad/s"}));
   }
   if (o.extend) o.extend(b);
   loop.diagram = b.Build();
@@ -359,3 +394,4 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
 }
 
 }  // namespace braver
+

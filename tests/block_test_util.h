@@ -34,6 +34,7 @@ class Harness {
  public:
   explicit Harness(const System& block) : block_(block), ctx_(block, &time_) {
     ctx_.set_input_source(0, &u_);
+    for (int i = 1; i < block.num_inputs(); ++i) ctx_.set_input_source(i, ctx_.default_storage(i));  // defaults, if any
     block_.Initialize(ctx_);
   }
   Out Step(const In& u) {

@@ -82,9 +82,8 @@ TEST_P(SingleFault, WalksAtFiveCentimetresPerSecondWithFiniteTorquesWithinLimits
   const std::string what = fault.name + (o.estimated_state ? " (estimated state)" : " (true state)");
   ExpectTorquesFiniteAndWithinLimits(r, o, what);
   // Known limits (measured in robustness.yaml): friction 0.5 on the estimated state slips at
-  // 0.86 s; the Mahony attitude under --state estimated falls at 0.8-1.0 s in every row (not yet
-  // diagnosed). When they walk, make them survivors.
-  if (o.estimated_state && (fault.name == "friction_0_5" || fault.name == "mahony")) {
+  // 0.86 s. When it walks, make it a survivor.
+  if (o.estimated_state && fault.name == "friction_0_5") {
     EXPECT_TRUE(r.summary.fell) << what << " walks now: make it a survivor";
     return;
   }
