@@ -41,7 +41,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   auto& rm = b.Add<RobotModelBlock>("robot_model", model.urdf(), T);  // owns its copy of the model
   auto& gait = b.Add<GaitScheduler>("gait_scheduler", c.gait, T);
   auto& place = b.Add<FootPlacement>("foot_placement", c.foot_placement, T);
-  auto& swing = b.Add<SwingTrajectory>("swing_trajectory", c.swing_height, T);
+  auto& swing = b.Add<SwingTrajectory>("swing_trajectory", c.swing_height, T, c.swing_lead);
   auto& trunk = b.Add<TrunkPlanner>("trunk_planner", c.trunk, T);
   auto& wbp = b.Add<WholeBodyPlanner>("whole_body_planner", c.tasks, T);
   auto& kin = b.Add<KinWbc>("kin_wbc", c.tasks, c.kinwbc_max_step, T);
@@ -50,6 +50,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   auto& fb = b.Add<JointFeedback>("joint_feedback", c.joint_feedback, limits, T);
 
   b.Connect(rm.model(), place.model());
+  b.Connect(rm.model(), gait.model());
   b.Connect(gait.gait(), place.gait());
   b.Connect(gait.gait(), swing.gait());
   b.Connect(place.targets(), swing.targets());
@@ -73,6 +74,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.ExportInput(fb.state(), "state");
   b.ExportInput(trunk.external_wrench(), "external_wrench");
   b.ExportInput(place.external_wrench(), "external_wrench");
+  b.ExportInput(gait.load(), "load");
   b.ExportInput(place.command(), "command");
   b.ExportInput(trunk.command(), "command");
   b.ExportOutput(fb.tau(), "tau");
@@ -304,6 +306,8 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
     b.Connect(controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
     const bool front_end = ObserverCutoff(obs) == 0.0;  // proposed, lowlag: the IMU-based front end
     if (front_end) b.Connect(imu_out, e.GetInput<ImuSample>("imu"));
+    // The gait's start senses the chosen estimate's load whether or not it is compensated.
+    if (name == ObserverName(chosen)) b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("load"));
     if (o.compensation && name == ObserverName(chosen)) {
       b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("external_wrench"));
     }

@@ -6,11 +6,18 @@ period_s: 0.002            # s, control rate 500 Hz (paper Sec. IV)
 swing_height: 0.05         # m, lift height of the swing foot
 kinwbc_max_step: 0.3       # rad, clamp of KinWBC's joint-position correction
 
+swing_lead:                # long steps reach the target horizontally early (systems/controllers/swing_trajectory.h)
+  lead_min: 1.0            # (-), fraction of the swing by which the longest steps arrive horizontally (1: off)
+  lead_from: 0.12          # m, steps up to this horizontal distance: plain quintic (lead 1)
+  lead_to: 0.24            # m, steps from this distance on: lead_min
+
 gait:                      # paper: stepping frequency 2.5 Hz, duty 0.55
   cycle_s: 0.4             # s, gait cycle T per leg
   duty: 0.55               # stance fraction: stance 0.22 s, swing 0.18 s
-  start_s: 0.3             # s of standing before the first step (0.1 with first_leg 0 starts under load: gait_scheduler.h)
+  start_s: 0.3             # s of standing before the first step
   first_leg: 1             # the leg lifting off at start_s: 0 left, 1 right
+  load_force: 2.0          # N, a forward load sensed while standing starts the gait early (0: off; gait_scheduler.h)
+  load_start_s: 0.1        # s, the start under such a load (left first, or away from a lateral load)
 
 foot_placement:            # Raibert + capture point + integral (systems/controllers/foot_placement.h)
   k_v: 0.12                # s, velocity-error gain (capture point: 1/omega0 - T_st/2 ~ 0.09 s)

@@ -6,6 +6,7 @@
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
 #include "systems/controllers/joint_feedback.h"
+#include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
 #include "systems/controllers/trunk_planner.h"
 #include "systems/controllers/whole_body_planner.h"
@@ -17,6 +18,7 @@ struct ControllerConfig {
   GaitConfig gait;
   FootPlacementConfig foot_placement;
   double swing_height = 0.05;    // m, lift height of the swing foot
+  SwingLeadConfig swing_lead;    // the swing's horizontal lead on long steps
   TrunkPlannerConfig trunk;
   TaskGains tasks;
   double kinwbc_max_step = 0.3;  // rad, clamp of KinWBC's position correction

@@ -56,6 +56,7 @@ void CheckControllerConfig(const ControllerConfig& c, double base_step_s) {
   Construct("section 'foot_placement': ", [&] { FootPlacement("foot_placement", c.foot_placement, T); });
   Construct("section 'trunk': ", [&] { TrunkPlanner("trunk", c.trunk, T); });
   Construct("swing_height: ", [&] { SwingTrajectory("swing", c.swing_height, T); });
+  Construct("section 'swing_lead': ", [&] { SwingTrajectory("swing", 0.05, T, c.swing_lead); });
   Construct("kinwbc_max_step: ", [&] { KinWbc("kinwbc", c.tasks, c.kinwbc_max_step, T); });
   const TrunkPlannerConfig& tr = c.trunk;
   for (const auto& [k, v] : {std::pair{"kp_com", &tr.kp_com}, {"kd_com", &tr.kd_com}, {"kp_rot", &tr.kp_rot}, {"kd_rot", &tr.kd_rot}})

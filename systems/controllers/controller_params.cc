@@ -16,6 +16,8 @@ void ReadParams(const Params& p, GaitConfig* c) {
   Num(p, "duty", &c->duty);
   Num(p, "start_s", &c->start_s);
   c->first_leg = p.GetInt("first_leg", c->first_leg);
+  Num(p, "load_force", &c->load_force);
+  Num(p, "load_start_s", &c->load_start_s);
 }
 
 void ReadParams(const Params& p, FootPlacementConfig* c) {
@@ -26,6 +28,10 @@ void ReadParams(const Params& p, FootPlacementConfig* c) {
     Num(p, k, v);
   }
   c->lip_prediction = p.GetBool("lip_prediction", c->lip_prediction);
+}
+
+void ReadParams(const Params& p, SwingLeadConfig* c) {
+  for (auto [k, v] : {std::pair{"lead_min", &c->lead_min}, {"lead_from", &c->lead_from}, {"lead_to", &c->lead_to}}) Num(p, k, v);
 }
 
 void ReadParams(const Params& p, TrunkPlannerConfig* c) {

@@ -10,6 +10,7 @@ namespace braver {
 
 void ReadParams(const Params& p, GaitConfig* c);
 void ReadParams(const Params& p, FootPlacementConfig* c);
+void ReadParams(const Params& p, SwingLeadConfig* c);
 void ReadParams(const Params& p, TrunkPlannerConfig* c);
 void ReadParams(const Params& p, TaskGains* c);
 void ReadParams(const Params& p, TorqueQpConfig* c);

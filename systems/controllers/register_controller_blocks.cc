@@ -46,7 +46,9 @@ void RegisterControllerBlocks(BlockRegistry& r) {
              }));
   r.Register("SwingTrajectory", "quintic swing-foot reference from lift-off to touch-down",
              [](const std::string& name, const Params& p) -> std::unique_ptr<System> {
-               return std::make_unique<SwingTrajectory>(name, p.GetDouble("lift_height", 0.05), Period(p));
+               SwingLeadConfig lead;
+               ReadParams(p, &lead);
+               return std::make_unique<SwingTrajectory>(name, p.GetDouble("lift_height", 0.05), Period(p), lead);
              });
   r.Register("TrunkPlanner", "CoM wrench with disturbance compensation and force distribution QP (eqs. 19-23)",
              WithConfig<TrunkPlannerConfig>([](const std::string& n, const Params& p, const TrunkPlannerConfig& c) {

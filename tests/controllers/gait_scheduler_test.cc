@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/simulator.h"
@@ -213,6 +215,100 @@ TEST(GaitScheduler, OutputPortGivesTheGaitAtTheSampleTime) {
   }
 }
 
+// The load-sensed start: a forward force above load_force on the `load` input while standing
+// moves the start to load_start_s (left first; right first under a +y force above load_force),
+// once; backward or lateral forces, a force at or below load_force, a NaN, or load_force 0 keep
+// the time-only gait. The force source switches on at t_on.
+struct LoadStart {
+  Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();
+  double t_on = 0.0;
+};
+class TimedWrench final : public System {
+ public:
+  TimedWrench(std::string name, LoadStart load) : System(std::move(name)), load_(load) {
+    DeclarePeriod(2e-3);
+    y_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("y", "N", &TimedWrench::Calc, {});
+  }
+  std::string kind() const override { return "TimedWrench"; }
+  OutputPort<Eigen::Matrix<double, 6, 1>> y_;
+
+ private:
+  void Calc(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
+    *out = c.time() >= load_.t_on ? load_.wrench : Eigen::Matrix<double, 6, 1>::Zero();
+  }
+  LoadStart load_;
+};
+
+// Runs the scheduler with `load` on its input to t_end and returns the gait then.
+GaitState RunWithLoad(const GaitConfig& c, const LoadStart& load, double t_end) {
+  DiagramBuilder b("d");
+  auto& gait = b.Add<GaitScheduler>("gait", c, 2e-3);
+  auto& src = b.Add<TimedWrench>("load", load);
+  b.Connect(src.y_, gait.load());
+  auto diagram = b.Build();
+  Simulator sim(*diagram);
+  sim.AdvanceTo(t_end);
+  return sim.context().Get(gait.gait());
+}
+
+LoadStart Force(double fx, double fy, double t_on = 0.0) {
+  LoadStart l;
+  l.wrench << fx, fy, 0, 0, 0, 0;
+  l.t_on = t_on;
+  return l;
+}
+
+TEST(GaitScheduler, ForwardLoadWhileStandingStartsEarly) {
+  const GaitConfig c;  // the shipped defaults: right first at 0.3 s, load_force 2 N, load_start_s 0.1
+  const GaitScheduler plain("plain", c, 2e-3);
+  // 3 N forward from t = 0: the left leg lifts off at 0.1 s; at 0.2 s it is 0.1 s into its swing,
+  // as the time-only gait started at 0.1 s with the left leg first says.
+  for (double t : {0.05, 0.104, 0.2, 0.35, 1.0}) {
+    const GaitState g = RunWithLoad(c, Force(3, 0), t), e = plain.At(t, 0.1, 0);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_EQ(g.stance[i], e.stance[i]) << t;
+      EXPECT_NEAR(g.phase[i], e.phase[i], 1e-12) << t;
+    }
+    EXPECT_EQ(g.walking, t >= 0.1) << t;
+  }
+  EXPECT_FALSE(RunWithLoad(c, Force(3, 0), 0.2).stance[0]);
+  EXPECT_TRUE(RunWithLoad(c, Force(3, 0), 0.2).stance[1]);
+  // With a lateral push to the left as well, the right leg lifts first (it stands on the left).
+  EXPECT_FALSE(RunWithLoad(c, Force(3, 10), 0.2).stance[1]);
+  EXPECT_TRUE(RunWithLoad(c, Force(3, 10), 0.2).stance[0]);
+  EXPECT_FALSE(RunWithLoad(c, Force(3, -10), 0.2).stance[0]);
+  // A load appearing at 0.2 s starts the gait one period after it is sensed (sampled at 0.2 s,
+  // start at 0.202 s): at 0.25 s the left leg swings, the time-only gait still stands.
+  const GaitState late = RunWithLoad(c, Force(3, 0, 0.2), 0.25);
+  EXPECT_TRUE(late.walking);
+  EXPECT_FALSE(late.stance[0]);
+  EXPECT_NEAR(late.swing_progress[0], (0.25 - 0.202) / kSwing, 1e-9);
+  EXPECT_FALSE(plain.At(0.25).walking);
+}
+
+TEST(GaitScheduler, NoForwardLoadKeepsTheTimeOnlyGait) {
+  const GaitConfig c;
+  const GaitScheduler plain("plain", c, 2e-3);
+  GaitConfig off = c;
+  off.load_force = 0.0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<GaitConfig, LoadStart>> cases = {
+      {c, Force(-10, 0)}, {c, Force(0, 10)}, {c, Force(0, -10)}, {c, Force(2.0, 0)}, {c, Force(nan, 0)},
+      {off, Force(10, 0)}, {c, Force(10, 0, 0.299)}};  // the last: sensed within the stand's last period
+  for (size_t k = 0; k < cases.size(); ++k) {
+    for (double t : {0.2, 0.31, 0.5}) {
+      const GaitState g = RunWithLoad(cases[k].first, cases[k].second, t), e = plain.At(t);
+      for (int i = 0; i < 2; ++i) {
+        EXPECT_EQ(g.stance[i], e.stance[i]) << "case " << k << " t " << t;
+        EXPECT_DOUBLE_EQ(g.phase[i], e.phase[i]) << "case " << k << " t " << t;
+      }
+    }
+  }
+  // Once walking, a load changes nothing.
+  const GaitState g = RunWithLoad(c, Force(10, 0, 0.35), 0.6), e = plain.At(0.6);
+  EXPECT_DOUBLE_EQ(g.phase[0], e.phase[0]);
+}
+
 TEST(GaitScheduler, BadParametersThrowInputError) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto make = [](GaitConfig c) { GaitScheduler g("gait", c, 2e-3); };
@@ -246,6 +342,16 @@ TEST(GaitScheduler, BadParametersThrowInputError) {
   }
   GaitConfig ok;
   EXPECT_NO_THROW(make(ok));
+  for (double f : {-1.0, std::numeric_limits<double>::infinity()}) {
+    GaitConfig c;
+    c.load_force = f;
+    EXPECT_THROW(GaitScheduler("g", c, 2e-3), InputError) << f;
+  }
+  for (double s : {-0.1, std::numeric_limits<double>::infinity()}) {
+    GaitConfig c;
+    c.load_start_s = s;
+    EXPECT_THROW(GaitScheduler("g", c, 2e-3), InputError) << s;
+  }
 }
 
 }  // namespace

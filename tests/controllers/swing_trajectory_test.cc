@@ -126,6 +126,40 @@ TEST(SwingTrajectory, BlockFollowsGaitAndTargets) {
   EXPECT_EQ(r.a[0].norm(), 0.0);
 }
 
+// The horizontal lead l: the blend of s / l, at p1 from s = l on, velocities scaled by 1 / l;
+// l from the step's horizontal distance, linear between lead_from and lead_to.
+TEST(SwingTrajectory, HorizontalLeadArrivesEarly) {
+  const double l = 0.7;
+  for (double s : {0.1, 0.35, 0.5, 0.69}) {
+    Sample r;
+    SwingTrajectory::Evaluate(kP0, kP1, kH, s, kT, &r.p, &r.v, &r.a, l);
+    const Sample plain = Eval(kP0, kP1, kH, s / l, kT * l);  // the plain quintic over the swing's first l T
+    EXPECT_LT((r.p.head<2>() - plain.p.head<2>()).norm(), 1e-15) << s;
+    EXPECT_LT((r.v.head<2>() - plain.v.head<2>()).norm(), 1e-12) << s;
+    EXPECT_LT((r.a.head<2>() - plain.a.head<2>()).norm(), 1e-9) << s;
+    EXPECT_NEAR(r.p.z(), Eval(kP0, kP1, kH, s, kT).p.z(), 1e-15) << s;  // the vertical profile is unchanged
+  }
+  for (double s : {0.7, 0.8, 1.0}) {
+    Sample r;
+    SwingTrajectory::Evaluate(kP0, kP1, kH, s, kT, &r.p, &r.v, &r.a, l);
+    EXPECT_LT((r.p.head<2>() - kP1.head<2>()).norm(), 1e-15) << s;
+    EXPECT_LT(r.v.head<2>().norm(), 1e-12) << s;
+  }
+  SwingLeadConfig c;
+  c.lead_min = 0.7;
+  c.lead_from = 0.1;
+  c.lead_to = 0.3;
+  EXPECT_EQ(SwingTrajectory::Lead(c, 0.05), 1.0);
+  EXPECT_NEAR(SwingTrajectory::Lead(c, 0.2), 0.85, 1e-15);
+  EXPECT_NEAR(SwingTrajectory::Lead(c, 0.5), 0.7, 1e-15);
+  EXPECT_EQ(SwingTrajectory::Lead(SwingLeadConfig{}, 1.0), 1.0);  // off by default
+  c.lead_min = 0.0;
+  EXPECT_THROW(SwingTrajectory("s", 0.05, 2e-3, c), InputError);
+  c.lead_min = 0.7;
+  c.lead_to = 0.1;
+  EXPECT_THROW(SwingTrajectory("s", 0.05, 2e-3, c), InputError);
+}
+
 TEST(SwingTrajectory, BadLiftHeightThrows) {
   EXPECT_THROW(SwingTrajectory("s", -0.01, 2e-3), InputError);
   EXPECT_THROW(SwingTrajectory("s", 0.5, 2e-3), InputError);

@@ -27,10 +27,15 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   LoadControllerConfig(DefaultControllerConfigPath(), &loaded);
   EXPECT_EQ(loaded.period_s, defaults.period_s);
   EXPECT_EQ(loaded.swing_height, defaults.swing_height);
+  EXPECT_EQ(loaded.swing_lead.lead_min, defaults.swing_lead.lead_min);
+  EXPECT_EQ(loaded.swing_lead.lead_from, defaults.swing_lead.lead_from);
+  EXPECT_EQ(loaded.swing_lead.lead_to, defaults.swing_lead.lead_to);
   EXPECT_EQ(loaded.kinwbc_max_step, defaults.kinwbc_max_step);
   EXPECT_EQ(loaded.gait.cycle_s, defaults.gait.cycle_s);
   EXPECT_EQ(loaded.gait.duty, defaults.gait.duty);
   EXPECT_EQ(loaded.gait.start_s, defaults.gait.start_s);
+  EXPECT_EQ(loaded.gait.load_force, defaults.gait.load_force);
+  EXPECT_EQ(loaded.gait.load_start_s, defaults.gait.load_start_s);
   EXPECT_EQ(loaded.gait.first_leg, defaults.gait.first_leg);
   const auto& a = loaded.foot_placement;
   const auto& b = defaults.foot_placement;
