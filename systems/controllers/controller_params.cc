@@ -22,7 +22,8 @@ void ReadParams(const Params& p, FootPlacementConfig* c) {
   for (auto [k, v] : {std::pair{"k_v", &c->k_v}, {"k_i", &c->k_i}, {"max_integral", &c->max_integral}, {"integral_band", &c->integral_band},
                       {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width},
                       {"max_step", &c->max_step}, {"freeze_after", &c->freeze_after}, {"foot_radius", &c->foot_radius},
-                      {"touchdown_z", &c->touchdown_z}, {"k_y", &c->k_y}, {"k_ext", &c->k_ext}, {"ext_tau", &c->ext_tau}}) {
+                      {"touchdown_z", &c->touchdown_z}, {"k_y", &c->k_y}, {"k_ext", &c->k_ext}, {"ext_tau", &c->ext_tau},
+                      {"ext_transient", &c->ext_transient}}) {
     Num(p, k, v);
   }
   c->lip_prediction = p.GetBool("lip_prediction", c->lip_prediction);

@@ -33,15 +33,35 @@
 // target still during the swing even while the CoM accelerates, so the foot does not chase a
 // moving target after a push. Without lip_prediction the lateral axis uses the forward rule.
 // Disturbance compensation (beyond the paper, which compensates in the trunk planner only): with
-// W_ext = [f_ext; tau_ext] the estimated external wrench at the CoM, the pendulum's equilibrium
-// moves by f_ext / (m omega0^2) = f_ext z0 / (m g) in the direction of the force, and every
-// target is shifted by that (horizontal components of f_ext; k_ext = 1 applies it in full).
-// With ext_tau > 0 the shift is that of a sustained force: it reads f_ext low-passed with the
-// time constant ext_tau (first order, s; default 0: unfiltered). Fed at full size, the shift of
-// an intermittent pull (the cart's rope going slack and taut) through the estimator's lag feeds
-// the rope cycle above: with the short stand and the proposed estimator's compensation, 0.4 s
-// took the drag at 0.1 m/s from a mean tension of 5.0 N (slack 77 % of the time) to 7.9 N
-// (slack 2 %); the low-lag estimator's compensation still cycled.
+// W_ext = [f_ext; tau_ext] the estimated external wrench at the CoM (horizontal part f, times
+// k_ext), the LIP under a force f(t) is x_ddot = omega0^2 (x - p - f(t) / (m omega0^2)): a force
+// moves the pendulum's equilibrium by f / (m omega0^2) = f z0 / (m g) while it acts. A sustained
+// force keeps acting through the next stance, so the foot goes to the capture point of the
+// shifted pendulum; a 0.1 s push is over before the foot lands: what it did already shows in
+// c_dot (which the velocity terms above answer), and shifting the target by its full equilibrium
+// offset counts it twice and throws the foot (measured: with a low-lag estimate the robot fell
+// from 40 N forward and 50 N lateral pushes the proposed estimator's lagged quarter-size estimate
+// survives). So the force is split and its future predicted:
+//   f_lp = f low-passed over ext_tau (tau_s, first order)
+//   f_s  = the part that has persisted: the smaller of f and f_lp when they have the same sign,
+//          else 0 (per axis); a force that is gone is gone at once, one held for >> tau_s is all f_s
+//   f_t  = f - f_s, the transient, expected to decay: f(s) = f_s + f_t e^{-s / tau_t} (tau_t =
+//          ext_transient, s after now)
+// and (i) the transient's push over the rest of the swing t_rem enters the touch-down state the
+// rules above use: c_td += f_t Y(t_rem) / m and c_dot += f_t Y_dot(t_rem) / m forward (the double
+// integrator, like c_td), and the lateral LIP prediction adds the same with omega; (Y, Y_dot) is
+// y'' = omega^2 y + e^{-s/tau} from rest (TransientResponse; a = 1/tau, d = a^2 - omega^2):
+//   Y = (e^{-a t} - cosh(omega t) + (a/omega) sinh(omega t)) / d,  Y_dot = (a cosh - omega sinh - a e^{-a t}) / d
+//   omega = 0: Y = tau (t - tau (1 - e^{-a t})), Y_dot = tau (1 - e^{-a t}); a = omega: the limit;
+// (ii) every target moves by the equilibrium of the force expected over the next stance,
+// weighted as the divergent component of motion xi = x + x_dot/omega0 (xi_dot = omega0 (xi - p -
+// u(t))) weighs a future equilibrium u: p = xi - omega0 int_0^inf e^{-omega0 s} u(t_td + s) ds, so
+//   shift = (f_s + f_t e^{-t_rem/tau_t} omega0 tau_t / (1 + omega0 tau_t)) / (m omega0^2).
+// A sustained force gives the full f z0 / (m g) as before; a push moves the foot by the push it
+// is still expected to deliver. ext_tau = 0 takes all of f as sustained (the earlier rule: the
+// full shift at once); ext_transient = 0 ignores f_t (ext_tau alone: the shift of the low-passed
+// force). Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward
+// and lateral, four push times over the gait cycle, compensation on): ...
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
@@ -50,8 +70,7 @@
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
 //        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
 //        output targets FootTargets (liftoff and touchdown per leg, world).
-// State: the lift-off position of each leg, the last targets, e_i, the low-passed error and the
-// low-passed f_ext.
+// State: the lift-off position of each leg, the last targets, e_i, the low-passed error and f_lp.
 #include <string>
 
 #include "systems/controllers/controller_types.h"
@@ -76,7 +95,8 @@ struct FootPlacementConfig {
   bool lip_prediction = true;   // lateral: LIP prediction and P2-orbit feedback (see above), else as forward
   double k_ext = 1.0;           // (-), share of the external-force shift f_ext z0 / (m g) applied
   double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
-  double ext_tau = 0.0;         // s, time constant of the low pass on f_ext for the shift (0: none)
+  double ext_tau = 0.4;         // s, tau_s: time constant of the low pass giving the sustained part f_s (0: all of f_ext)
+  double ext_transient = 0.05;  // s, tau_t: expected decay time of the transient part f_t (0: f_t ignored)
 };
 
 class FootPlacement final : public System {
@@ -94,6 +114,12 @@ class FootPlacement final : public System {
   static Eigen::Vector2d LipPredict(double y0, double y_dot0, double omega, double t);
   // v* of the symmetric period-2 lateral orbit with foot offset w (m) and single support T_sw (s).
   static double OrbitVelocity(double w, double omega, double T_sw);
+  // The part of a force f that has persisted, given its low pass f_lp: the smaller of the two
+  // when they have the same sign, else 0 (N).
+  static double Persisting(double f, double f_lp);
+  // The response {y, y_dot} (m, m/s) after t seconds of y'' = omega^2 y + e^{-s / tau} from rest
+  // (a unit acceleration decaying with tau; omega = 0: the double integrator). See the header.
+  static Eigen::Vector2d TransientResponse(double tau, double omega, double t);
 
  private:
   struct Memory {

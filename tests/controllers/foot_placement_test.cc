@@ -279,12 +279,14 @@ TEST(FootPlacement, IntegralOfTheLowPassedSaturatedError) {
   }
 }
 
-// An external force f moves the pendulum's equilibrium by f z0 / (m g): every target shifts by
-// that, for either rule, and a non-finite estimate is ignored.
+// An external force f moves the pendulum's equilibrium by f z0 / (m g): with ext_tau = 0 (all of
+// the force taken as sustained) every target shifts by that, for either rule, and a non-finite
+// estimate is ignored.
 TEST(FootPlacement, ExternalForceShiftsTheTargetsToTheEquilibrium) {
   for (const bool lip : {false, true}) {
     FootPlacementConfig c;
     c.lip_prediction = lip;
+    c.ext_tau = 0.0;  // all of f_ext sustained
     for (int leg : {kLeft, kRight}) {
       Vector3d base[2];
       for (int with = 0; with < 2; ++with) {
@@ -308,13 +310,14 @@ TEST(FootPlacement, ExternalForceShiftsTheTargetsToTheEquilibrium) {
   }
 }
 
-// With ext_tau > 0 the shift reads f_ext through a first-order low pass: after the force steps
-// on, the remaining shift (full - shift) shrinks by a = tau / (tau + dt) every tick (the discrete
+// With ext_tau > 0 (and no transient part) the shift reads f_ext through a first-order low pass:
+// after the force steps on, the remaining shift (full - shift) shrinks by a = tau / (tau + dt) every tick (the discrete
 // filter's closed form), reaches the full equilibrium shift f z0 / (m g) after many tau, and a
 // non-finite estimate leaves it where it was.
 TEST(FootPlacement, ExtTauLowPassesTheForceShift) {
   FootPlacementConfig c;
   c.ext_tau = 0.4;
+  c.ext_transient = 0.0;  // the transient part ignored: the shift is the low-passed force's alone
   const Vector2d f(5.0, -10.0);
   Harness base(c), h(c);
   for (Harness* x : {&base, &h}) {
@@ -342,6 +345,37 @@ TEST(FootPlacement, ExtTauLowPassesTheForceShift) {
   EXPECT_TRUE(held.allFinite());
 }
 
+// With the defaults (ext_tau 0.4 s, ext_transient 0.05 s) a force that has just come on moves the
+// targets along it by less than its equilibrium shift f z0 / (m g) (the transient part counts by
+// its expected push over the rest of the swing, not as a new equilibrium), a force held for 4 s
+// (10 ext_tau) moves them by the full equilibrium shift, and once the force is gone nothing of it
+// persists: the targets are those of the run without it on the next tick.
+TEST(FootPlacement, AForceCountsAsSustainedOnlyWhileItLasts) {
+  for (const bool lip : {false, true}) {
+    FootPlacementConfig c;
+    c.lip_prediction = lip;
+    const Vector2d f(8.0, -6.0);
+    Harness base(c), h(c);
+    for (Harness* x : {&base, &h}) {
+      x->state = Translating(Vector3d(0.1, 0.05, 0.0));
+      x->Swing(kLeft, 0.3);  // not walking: the velocity integral stays 0, the target stays live
+    }
+    auto shift = [&] { return Vector2d((h.Step().touchdown[kLeft] - base.Step().touchdown[kLeft]).head<2>()); };
+    shift();
+    shift();
+    const Vector2d full = f * h.model.com_position().z() / (h.model.total_mass() * 9.81);
+    h.wrench.head<2>() = f;
+    const Vector2d first = shift();
+    EXPECT_GT(first.dot(full), 0.0) << "lip " << lip;
+    EXPECT_LT(first.norm(), 0.5 * full.norm()) << "lip " << lip;
+    Vector2d held;
+    for (int k = 0; k < 2000; ++k) held = shift();
+    EXPECT_LT((held - full).norm(), 1e-3 * full.norm()) << "lip " << lip;
+    h.wrench.head<2>().setZero();
+    EXPECT_LT(shift().norm(), 1e-12) << "lip " << lip;
+  }
+}
+
 TEST(FootPlacement, BadParametersThrow) {
   auto make = [](FootPlacementConfig c) { FootPlacement f("fp", c, kPeriod); };
   FootPlacementConfig c;
@@ -365,6 +399,11 @@ TEST(FootPlacement, BadParametersThrow) {
   c = {};
   c.ext_tau = -0.1;
   EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.ext_transient = -0.01;
+  EXPECT_THROW(make(c), InputError);
+  c.ext_transient = std::nan("");
+  EXPECT_THROW(make(c), InputError);
   EXPECT_NO_THROW(make(FootPlacementConfig{}));
 }
 
@@ -387,6 +426,46 @@ TEST(FootPlacement, LipPredictionIsTheSolutionOfThePendulum) {
       }
     }
   }
+}
+
+// y'' = omega^2 y + e^{-s / tau} from rest, integrated numerically (RK4): {y, y_dot} after t.
+Vector2d Rk4Forced(double tau, double omega, double t, int n = 4000) {
+  const double h = t / n, w2 = omega * omega;
+  auto f = [&](double s, const Vector2d& x) { return Vector2d(x(1), w2 * x(0) + std::exp(-s / tau)); };
+  Vector2d x = Vector2d::Zero();
+  for (int k = 0; k < n; ++k) {
+    const double s = k * h;
+    const Vector2d k1 = f(s, x), k2 = f(s + 0.5 * h, x + 0.5 * h * k1), k3 = f(s + 0.5 * h, x + 0.5 * h * k2),
+                   k4 = f(s + h, x + h * k3);
+    x += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return x;
+}
+
+// The transient's closed form against the integrated ODE: the double integrator (omega = 0), the
+// pendulum, the resonant case 1 / tau = omega and next to it; no transient (tau = 0) moves nothing.
+TEST(FootPlacement, TransientResponseSolvesTheForcedPendulum) {
+  for (const double omega : {0.0, 4.4, 5.1}) {
+    for (const double tau : {0.02, 0.05, 0.3, omega > 0 ? 1.0 / omega : 0.1, omega > 0 ? 1.0 / omega * (1 + 1e-7) : 0.2}) {
+      for (const double t : {0.01, 0.1, 0.2}) {
+        const Vector2d exact = FootPlacement::TransientResponse(tau, omega, t), rk4 = Rk4Forced(tau, omega, t);
+        EXPECT_LT((exact - rk4).norm(), 1e-9 * std::max(1.0, rk4.norm())) << "omega " << omega << " tau " << tau << " t " << t;
+      }
+    }
+  }
+  // A long time after it decays, the double integrator's velocity holds the impulse tau.
+  EXPECT_NEAR(FootPlacement::TransientResponse(0.05, 0.0, 2.0)(1), 0.05, 1e-12);
+  EXPECT_EQ(FootPlacement::TransientResponse(0.0, 5.0, 0.1), Vector2d::Zero());
+  EXPECT_EQ(FootPlacement::TransientResponse(0.05, 5.0, 0.0), Vector2d::Zero());
+}
+
+// The persisting part of a force: what the force and its low pass share.
+TEST(FootPlacement, PersistingIsTheSharedPartOfForceAndLowPass) {
+  EXPECT_EQ(FootPlacement::Persisting(40.0, 10.0), 10.0);   // a push still on: the low pass has not caught up
+  EXPECT_EQ(FootPlacement::Persisting(0.0, 10.0), 0.0);     // a push that is over: nothing persists
+  EXPECT_EQ(FootPlacement::Persisting(-6.0, -8.0), -6.0);   // a force fading: no more than is left
+  EXPECT_EQ(FootPlacement::Persisting(5.0, -3.0), 0.0);     // reversed
+  EXPECT_EQ(FootPlacement::Persisting(7.0, 7.0), 7.0);      // sustained
 }
 
 // Landing w beside the CoM with the CoM moving towards the new foot at v*, the pendulum returns
