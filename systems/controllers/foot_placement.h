@@ -60,8 +60,17 @@
 // A sustained force gives the full f z0 / (m g) as before; a push moves the foot by the push it
 // is still expected to deliver. ext_tau = 0 takes all of f as sustained (the earlier rule: the
 // full shift at once); ext_transient = 0 ignores f_t (ext_tau alone: the shift of the low-passed
-// force). Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward
-// and lateral, four push times over the gait cycle, compensation on): ...
+// force). Defaults: tau_s one gait cycle (a force that lasts a cycle is a load, not a push; the
+// 0.4 s low pass alone, before the split, took the cart's rope at 0.1 m/s with the proposed
+// estimator's compensation from slack 77 % of the time to 2 %: the intermittent pull no longer
+// fed a slack-taut cycle), tau_t 0.05 s, what is left on average of a 0.1 s push seen at a random
+// moment. Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward
+// and lateral, four push times over the gait cycle, compensation on, 80 pushes): the low-lag
+// estimate recovers from 72 (37 with the full instantaneous shift), the proposed one from 64
+// (52); where both recover the low-lag one is 0.28 s sooner on average, at most 0.19 s later.
+// Tried: ext_tau 0.4 s with f_s = f_lp itself (no overlap rule): after a push f_lp lingers and
+// f_t = -f_lp predicts a push back that never comes; forward recoveries took 1.2-1.4 s instead
+// of 0.6; ext_transient 0.1 s instead of 0.05 s: within 6 ms on the worst cases.
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
@@ -95,7 +104,7 @@ struct FootPlacementConfig {
   bool lip_prediction = true;   // lateral: LIP prediction and P2-orbit feedback (see above), else as forward
   double k_ext = 1.0;           // (-), share of the external-force shift f_ext z0 / (m g) applied
   double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
-  double ext_tau = 0.4;         // s, tau_s: time constant of the low pass giving the sustained part f_s (0: all of f_ext)
+  double ext_tau = 0.4;         // s, tau_s: the low pass whose overlap with f_ext is the sustained part f_s (0: all of f_ext)
   double ext_transient = 0.05;  // s, tau_t: expected decay time of the transient part f_t (0: f_t ignored)
 };
 

@@ -173,14 +173,18 @@ TEST(LowLagEstimation, ThePapersGyroNoise) {
 
 // Compensation by the low-lag estimate (--estimator lowlag --compensation on) against the
 // proposed one's, the same walks otherwise: a constant 10 N lateral force from 2 s (the lateral
-// tracking error RMS about the start), and 0.1 s pushes at 5 s (the recovery time of
-// push_recovery.h). With the default foot_placement.k_ext = 1 the foot placement shifts its
-// targets by f_ext z0 / (m g), the equilibrium under a sustained force: fed a 0.1 s push at its
-// full size, that shift throws the feet. Both survive 30 N forward and lateral pushes, and the
-// low-lag estimate recovers sooner (measured 0.79 s against 1.20 s forward, 0.04 s against
-// 0.42 s lateral); from 40 N forward and 50 N lateral the low-lag one falls where the proposed
-// one (whose moving average shows a 40 N push as 10 N spread over 0.4 s) recovers. With the
-// paper's trunk-only compensation (k_ext = 0) both recover from 75 N forward and 65 N lateral.
+// tracking error RMS about the start), and 0.1 s pushes (the recovery time of push_recovery.h).
+// With the default foot_placement (k_ext = 1, ext_tau 0.4 s, ext_transient 0.05 s) the feet move
+// by the equilibrium shift f z0 / (m g) of the force's persisting part only, and by the push the
+// transient is still expected to deliver (foot_placement.h). Before that split (the full shift
+// of the instantaneous estimate) the low-lag one fell from 40 N forward and 50 N lateral pushes
+// the proposed one recovers from. Measured over the README's grid (+-30 ... 70 N, forward and
+// lateral, pushes at 5.0, 5.1, 5.2, 5.3 s: a quarter of the gait cycle apart): where both
+// recover, the low-lag one is at most 0.19 s later (mean 0.28 s sooner); the recovery time moves
+// in steps as a push needs one more step to absorb, and the proposed estimator's own recovery
+// spreads by up to 0.3 s over the four push times of one push, so the slack is one step (half
+// the 0.4 s gait cycle, 0.2 s). With the paper's trunk-only compensation (k_ext = 0) both recover
+// from 75 N forward and 65 N lateral.
 WalkResult Compensated(const std::string& estimator, double duration, const std::string& disturbance, double k_ext = 1.0) {
   WalkOptions o = Walk(duration, {disturbance});
   o.compensation = true;
@@ -206,18 +210,19 @@ struct PushCase {
   const char* amp;  // N
   double k_ext;
   double slack;     // s: how much later than the proposed estimator's the recovery may be
+  const char* start = "5";  // s
 };
 
 class CompensatedPush : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(CompensatedPush, IsRecoveredAsSoon) {
-  const auto [axis, amp, k_ext, slack] = GetParam();
-  const std::string push = std::string("force:") + axis + ":pulse:amp=" + amp + ":start=5:duration=0.1";
+  const auto [axis, amp, k_ext, slack, start] = GetParam();
+  const std::string push = std::string("force:") + axis + ":pulse:amp=" + amp + ":start=" + start + ":duration=0.1";
   double recovery[2];
   for (int i = 0; i < 2; ++i) {
     const WalkResult r = Compensated(i ? "lowlag" : "proposed", 9.0, push, k_ext);
     ASSERT_FALSE(r.summary.fell) << r.summary.reason;
-    recovery[i] = AnalyzePush(*r.loop.log, r.log_context(), axis, 5.0, 0.1, axis == 'x' ? 0.05 : 0.0).recovery_s;
+    recovery[i] = AnalyzePush(*r.loop.log, r.log_context(), axis, std::stod(start), 0.1, axis == 'x' ? 0.05 : 0.0).recovery_s;
   }
   std::printf("%s, compensated (k_ext %g): recovered after %.3f s (proposed), %.3f s (lowlag)\n", push.c_str(), k_ext,
               recovery[0], recovery[1]);
@@ -227,10 +232,17 @@ TEST_P(CompensatedPush, IsRecoveredAsSoon) {
 }
 
 // k_ext = 0: within 25 ms of the proposed estimator's (a sixteenth of the 0.4 s gait cycle;
-// measured 10 ms later forward, 2 ms later sideways). k_ext = 1: no later.
+// measured 10 ms later forward, 2 ms later sideways). k_ext = 1, 30 N at 5 s: no later (measured
+// 0.58 s against 1.24 s forward, 0.37 against 0.51 s lateral); 40-60 N, both signs, at three push
+// times (the low-lag one fell from 40 N forward and 50 N lateral before the split): within one
+// step (0.2 s, above) of it.
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
                          ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
-                                           PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0}));
+                                           PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0},
+                                           PushCase{'x', "40", 1.0, 0.2}, PushCase{'x', "-40", 1.0, 0.2, "5.1"},
+                                           PushCase{'x', "50", 1.0, 0.2, "5.1"}, PushCase{'x', "-50", 1.0, 0.2, "5.2"},
+                                           PushCase{'y', "50", 1.0, 0.2}, PushCase{'y', "60", 1.0, 0.2},
+                                           PushCase{'y', "-40", 1.0, 0.2, "5.1"}, PushCase{'y', "-50", 1.0, 0.2, "5.2"}));
 
 }  // namespace
 }  // namespace braver
