@@ -97,8 +97,8 @@ TEST(CompensationComparison, DraggingTheCartPullsWithItsFrictionAndCompensationL
       EXPECT_LT(v.estimate_rmse[0], 0.5 * pull) << v.name;
     }
   }
-  // Measured (seeds 1-3, 8 s): off 1.0299 deg, proposed 0.8263-0.8275 deg, a fall of 0.2024-0.2037
-  // deg; the floor is half of it.
+  // Measured (seeds 1-3, 8 s): off 1.0299 deg, proposed 0.8528-0.8621 deg, a fall of 0.1678-0.1771
+  // deg (low-lag 0.8363-0.8382 deg); the floor is 0.6 of it.
   ExpectPitchFalls("drag", runs, 0.10);
 }
 
