@@ -84,7 +84,7 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
       const double w = std::sqrt(m.gravity() / height);
       const double y0 = (c.head<2>() - ps.head<2>()).dot(left), vy = cd.head<2>().dot(left);
       const Eigen::Vector2d td = LipPredict(y0, vy, w, t_rem) + TransientResponse(tau_t, w, t_rem) * (f_t.dot(left) / mass);
-      lat_td = td(0) - (c_td - ps.head<2>()).dot(left);
+      lat_td = td(0) - (y0 + vy * t_rem) - f_t.dot(left) * (dbl(0) / mass);  // minus c_td's lateral offset from p_s
       const double v_star = OrbitVelocity(config_.lateral_offset, w, g.swing_duration);
       lat = side * config_.lateral_offset + config_.k_y * (td(1) - side * v_star - vd.head<2>().dot(left)) +
             config_.k_i * mem.integral.dot(left);
