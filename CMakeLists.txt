@@ -15,20 +15,7 @@ option(BRAVER_BENCHMARKS "Build the Google Benchmark programs under tests/bench"
 option(BRAVER_PYTHON "Build the Python module braver (python/, pybind11)" ON)
 option(BRAVER_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(BRAVER_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; scripts/fuzz)" OFF)
-if(BRAVER_SANITIZE)
-  # -O1 with line tables: the whole suite builds and runs under the sanitizers within CI's budget
-  # (scripts/test-sanitize). UBSan stops at its first report instead of printing and going on.
-  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-if(BRAVER_FUZZ)
-  # Every library instrumented for libFuzzer's coverage, ASan and UBSan; the harnesses link the
-  # fuzzer's main (tests/fuzz/CMakeLists.txt).
-  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/sanitize.cmake)  # BRAVER_SANITIZE, BRAVER_FUZZ: the instrumented trees
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(BRAVER_WERROR)
   add_compile_options(-Werror)

@@ -39,6 +39,11 @@ add_custom_target(braver_python ALL DEPENDS _braver ${_copied})
 # built package importable and the CLI at BRAVER_EXE (the tests compare the module with it).
 set(_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "BRAVER_EXE=$<TARGET_FILE:braver>"
          "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+if(BRAVER_SANITIZE OR BRAVER_FUZZ)
+  # The instrumented _braver needs the sanitizer runtime loaded first (cmake/sanitize.cmake); the
+  # interpreter's own allocations outlive it, so leaks are not checked in these tests.
+  list(APPEND _env "LD_PRELOAD=${BRAVER_ASAN_RUNTIME}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/python/test_*.py)
 foreach(t ${_tests})
   get_filename_component(stem ${t} NAME_WE)

@@ -7,11 +7,21 @@ function(braver_add_tests folder)
     set(exe ${folder}_${stem})
     add_executable(${exe} ${src})
     target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+    if(BRAVER_TEST_PCH)
+      target_precompile_headers(${exe} REUSE_FROM braver_test_pch)
+    endif()
     add_test(NAME ${exe} COMMAND ${exe})
     set_tests_properties(${exe} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 600)
   endforeach()
 endfunction()
 
+if(BRAVER_TEST_PCH)
+  # One precompiled header every test program reuses (cmake/sanitize.cmake, tests/sanitize/).
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc "// the precompiled header's own object\n")
+  add_library(braver_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc)
+  target_link_libraries(braver_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock)
+  target_precompile_headers(braver_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/test_pch.h)
+endif()
 braver_add_tests(framework braver_framework)
 braver_add_tests(primitives braver_primitives braver_framework)
 braver_add_tests(solvers braver_solvers)
@@ -64,9 +74,11 @@ if(BRAVER_BENCHMARKS)
 endif()
 
 # The install and an external project using it (tests/install/install_test.cmake).
+list(JOIN BRAVER_SANITIZE_LINK_FLAGS " " _consumer_link_flags)
 add_test(NAME install_external_project
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
-                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install_test -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 "-DLINK_FLAGS=${_consumer_link_flags}" -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(install_external_project PROPERTIES TIMEOUT 600)
 
 # Folders are layers: no include from a folder into one above it (scripts/check-layers).

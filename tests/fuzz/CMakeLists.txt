@@ -1,13 +1,15 @@
 # Fuzz harnesses: tests/fuzz/fuzz_<parser>.cc, seed corpus tests/fuzz/corpus/<parser>/.
 #   BRAVER_FUZZ=ON (clang, scripts/fuzz): fuzz_<parser>, a libFuzzer program.
-#   otherwise: fuzz_replay_<parser>, the harness with replay_main.cc, and a ctest that feeds it
-#   every corpus input once (the found crashes stay fixed).
+#   every build: fuzz_replay_<parser>, the harness with replay_main.cc, and a ctest that feeds it
+#   every corpus input once (the found crashes stay fixed; in the shared sanitizer and fuzz tree
+#   too, so that its suite is the whole suite).
 set(_fuzz_targets
     disturbance braver_plants
     controller_config braver_diagrams
     diagram_spec braver_diagrams
     urdf braver_plants
-    model_state braver_app_lib)
+    model_state braver_app_lib
+    sweep_file braver_sweeps)
 list(LENGTH _fuzz_targets _n)
 math(EXPR _last "${_n} - 1")
 foreach(i RANGE 0 ${_last} 2)
@@ -18,10 +20,9 @@ foreach(i RANGE 0 ${_last} 2)
     add_executable(fuzz_${name} fuzz_${name}.cc)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     target_link_libraries(fuzz_${name} PRIVATE ${lib})
-  else()
-    add_executable(fuzz_replay_${name} fuzz_${name}.cc replay_main.cc)
-    target_link_libraries(fuzz_replay_${name} PRIVATE ${lib})
-    add_test(NAME fuzz_replay_${name} COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-    set_tests_properties(fuzz_replay_${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 120)
   endif()
+  add_executable(fuzz_replay_${name} fuzz_${name}.cc replay_main.cc)
+  target_link_libraries(fuzz_replay_${name} PRIVATE ${lib})
+  add_test(NAME fuzz_replay_${name} COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(fuzz_replay_${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 120)
 endforeach()

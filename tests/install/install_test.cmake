@@ -1,7 +1,8 @@
 # ctest: installs this build into a temporary prefix, builds the consumer project (tests/install/
 # consumer) against it with find_package(braver CONFIG), runs it with the installed data folder,
 # and runs the installed program from another folder (it must find its data next to itself).
-# Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# Arguments: -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX_COMPILER=... (this build's) and
+# -DLINK_FLAGS=... (a sanitizer build's runtime, cmake/sanitize.cmake; empty otherwise).
 cmake_minimum_required(VERSION 3.25)
 set(prefix ${WORK_DIR}/prefix)
 file(REMOVE_RECURSE ${WORK_DIR})
@@ -28,7 +29,8 @@ endforeach()
 
 # The consumer sees only the prefix (and the system's packages).
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/consumer -B ${WORK_DIR}/consumer
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
+    "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer -j 2)
 run(${CMAKE_COMMAND} -E env BRAVER_DATA_DIR=${prefix}/share/braver ${WORK_DIR}/consumer/consumer)
 message(STATUS "${last_output}")

@@ -1,0 +1,62 @@
+# The instrumented trees (included by the top-level CMakeLists.txt before any target).
+#
+#   BRAVER_SANITIZE=ON: ASan (with LeakSanitizer) + UBSan, halting at UBSan's first report, -O1
+#     with line tables only (-g1: enough for the stack traces of the reports).
+#   BRAVER_FUZZ=ON (clang): every library also instrumented for libFuzzer's coverage
+#     (-fsanitize=fuzzer-no-link); tests/fuzz adds the fuzz_<parser> programs.
+#   Both (scripts/sanitize-tree, build-sanitize/): ONE clang tree serves the sanitized suite and
+#     the fuzz harnesses, so CI builds one extra tree, not two.
+#
+# With clang the sanitizer runtime is linked as a shared library (-shared-libsan, found through
+# an rpath): the Python module's tests load the instrumented _braver into /usr/bin/python3 with
+# that same runtime preloaded (python/CMakeLists.txt), and the `braver` program they start
+# inherits the preload, which only a shared runtime tolerates.
+#
+# BRAVER_TEST_PCH=ON: every test program reuses one precompiled header of the heavy third-party
+# headers (gtest, gmock, Eigen, the standard library), tests/sanitize/test_pch.h.
+option(BRAVER_TEST_PCH "Precompile the test programs' third-party headers once (tests/sanitize/test_pch.h)" OFF)
+if(BRAVER_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "BRAVER_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
+if(BRAVER_SANITIZE OR BRAVER_FUZZ)
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
+  set(_braver_san address,undefined)
+  if(BRAVER_FUZZ)
+    set(_braver_san fuzzer-no-link,${_braver_san})
+  endif()
+  add_compile_options(-fsanitize=${_braver_san} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # BRAVER_SANITIZE_LINK_FLAGS: what a program linking these libraries needs (also the install
+  # test's consumer project, tests/install/install_test.cmake).
+  set(BRAVER_SANITIZE_LINK_FLAGS -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE BRAVER_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT EXISTS "${BRAVER_ASAN_RUNTIME}")
+      message(FATAL_ERROR "clang's shared ASan runtime is missing (${BRAVER_ASAN_RUNTIME}): install libclang-rt-14-dev (scripts/setup --test)")
+    endif()
+    get_filename_component(_braver_rt_dir ${BRAVER_ASAN_RUNTIME} DIRECTORY)
+    list(APPEND BRAVER_SANITIZE_LINK_FLAGS -shared-libsan -Wl,-rpath,${_braver_rt_dir})
+  else()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE BRAVER_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  add_link_options(${BRAVER_SANITIZE_LINK_FLAGS})
+endif()
+
+# CMAKE_UNITY_BUILD=ON (scripts/sanitize-tree): each library compiles as a few large sources.
+# These sources have a file-local helper whose name another source of the same library also
+# uses for a different helper (kInf, Num, Gram, TruncatedInverse); they stay translation units
+# of their own. (Sources with their own compile options, e.g. plants' Simbody ones, are never
+# merged by CMake.)
+set(BRAVER_UNITY_SEPARATE solvers/qp_problem.cc systems/controllers/trunk_planner.cc
+    systems/controllers/task_hierarchy.cc apps/push_map_command.cc diagrams/walk_summary.cc)
+function(braver_unity_separate)
+  foreach(f ${BRAVER_UNITY_SEPARATE})
+    get_filename_component(_dir ${CMAKE_SOURCE_DIR}/${f} DIRECTORY)
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/${f} DIRECTORY ${_dir} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endforeach()
+endfunction()
+if(CMAKE_UNITY_BUILD)
+  cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL braver_unity_separate)
+endif()
