@@ -18,7 +18,9 @@ foreach(i RANGE 0 ${_last} 2)
   list(GET _fuzz_targets ${j} lib)
   if(BRAVER_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cc)
-    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    # libFuzzer's link puts libstdc++ before a shared sanitizer runtime, which must come first:
+    # the fuzzers link the runtime statically (after the tree's -shared-libsan, so it wins).
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer -static-libsan)
     target_link_libraries(fuzz_${name} PRIVATE ${lib})
   endif()
   add_executable(fuzz_replay_${name} fuzz_${name}.cc replay_main.cc)
