@@ -35,6 +35,8 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
   Params top(root, source, {"gait", "foot_placement", "swing_lead", "trunk", "tasks", "torque_qp", "joint_feedback"});
   c->period_s = top.GetDouble("period_s", c->period_s);
   c->swing_height = top.GetDouble("swing_height", c->swing_height);
+  c->command_limit.accel = top.GetDouble("command_accel", c->command_limit.accel);
+  c->command_limit.step_max = top.GetDouble("command_step_max", c->command_limit.step_max);
   c->kinwbc_max_step = top.GetDouble("kinwbc_max_step", c->kinwbc_max_step);
   top.CheckAllUsed();
 

@@ -12,6 +12,7 @@
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/robot_model_block.h"
+#include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
 #include "systems/controllers/trunk_planner.h"
@@ -39,6 +40,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   const double T = c.period_s;
   DiagramBuilder b("controller");
   auto& rm = b.Add<RobotModelBlock>("robot_model", model.urdf(), T);  // owns its copy of the model
+  auto& limit = b.Add<CommandRateLimiter>("command_limit", c.command_limit, T);
   auto& gait = b.Add<GaitScheduler>("gait_scheduler", c.gait, T);
   auto& place = b.Add<FootPlacement>("foot_placement", c.foot_placement, T);
   auto& swing = b.Add<SwingTrajectory>("swing_trajectory", c.swing_height, T, c.swing_lead);
@@ -55,6 +57,8 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.Connect(gait.gait(), swing.gait());
   b.Connect(place.targets(), swing.targets());
   b.Connect(rm.model(), trunk.model());
+  b.Connect(limit.out(), place.command());
+  b.Connect(limit.out(), trunk.command());
   b.Connect(gait.gait(), trunk.gait());
   for (auto* planner : {static_cast<System*>(&wbp), static_cast<System*>(&kin)}) {
     b.Connect(rm.model(), planner->GetInput<ModelView>("model"));
@@ -75,8 +79,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.ExportInput(trunk.external_wrench(), "external_wrench");
   b.ExportInput(place.external_wrench(), "external_wrench");
   b.ExportInput(gait.load(), "load");
-  b.ExportInput(place.command(), "command");
-  b.ExportInput(trunk.command(), "command");
+  b.ExportInput(limit.in(), "command");
   b.ExportOutput(fb.tau(), "tau");
   b.ExportOutput(tqp.command(), "joint_command");
   b.ExportOutput(trunk.body(), "body");

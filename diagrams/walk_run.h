@@ -37,10 +37,12 @@ void AddFallDetector(Simulator& sim, const BraverPlant& plant, const FallLimits&
 WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const SimResult& result,
                              double commanded_speed, double wall_s);
 
-// The forward speeds (m/s) that walk 20 s from a standing start under a step command (measured:
-// -0.7 and 0.7 walk, 0.8 falls at 2.1 s, -1.0 at 0.8 s: the first steps cannot catch the
-// acceleration); every command's --speed and --speed-profile accept this range only.
-constexpr double kMinWalkSpeed = -0.7, kMaxWalkSpeed = 0.7;
+// The forward speeds (m/s) that walk 20 s from a standing start under a step command, with the
+// controller's command rate limit (CommandRateLimiter: 0.3 m/s^2, 0.3 m/s at once). Measured:
+// -1.2 and 0.85 walk, 0.9 falls at 3.7 s (the plain quintic swing lags and touches down short);
+// without the limit 0.8 fell at 2.1 s and -1.0 at 0.8 s. Every command's --speed and
+// --speed-profile accept this range only.
+constexpr double kMinWalkSpeed = -1.0, kMaxWalkSpeed = 0.8;
 
 // The yaw rates (rad/s) `--yaw-rate` accepts (measured: 3 rad/s either way walks 20 s at 0 and
 // +-0.1 m/s, mean rate within 0.2 % of the command; larger rates were not tried).

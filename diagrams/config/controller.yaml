@@ -5,6 +5,8 @@
 period_s: 0.002            # s, control rate 500 Hz (paper Sec. IV)
 swing_height: 0.05         # m, lift height of the swing foot
 kinwbc_max_step: 0.3       # rad, clamp of KinWBC's joint-position correction
+command_accel: 0.3         # m/s^2, rate limit of the commanded vx, vy (systems/controllers/command_rate_limiter.h)
+command_step_max: 0.3      # m/s, the largest |vx|, |vy| taken at once from standing
 
 swing_lead:                # long steps reach the target horizontally early (systems/controllers/swing_trajectory.h)
   lead_min: 1.0            # (-), fraction of the swing by which the longest steps arrive horizontally (1: off)

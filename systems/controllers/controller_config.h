@@ -3,6 +3,7 @@
 // shipped defaults (see diagrams/config/controller.yaml for the same values with comments).
 #include <string>
 
+#include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
 #include "systems/controllers/joint_feedback.h"
@@ -15,6 +16,7 @@ namespace braver {
 
 struct ControllerConfig {
   double period_s = 2e-3;        // 500 Hz
+  CommandLimitConfig command_limit;  // acceleration limit on the velocity command
   GaitConfig gait;
   FootPlacementConfig foot_placement;
   double swing_height = 0.05;    // m, lift height of the swing foot

@@ -56,6 +56,7 @@ void CheckControllerConfig(const ControllerConfig& c, double base_step_s) {
   Construct("section 'foot_placement': ", [&] { FootPlacement("foot_placement", c.foot_placement, T); });
   Construct("section 'trunk': ", [&] { TrunkPlanner("trunk", c.trunk, T); });
   Construct("swing_height: ", [&] { SwingTrajectory("swing", c.swing_height, T); });
+  Construct("", [&] { CommandRateLimiter("command_limit", c.command_limit, T); });
   Construct("section 'swing_lead': ", [&] { SwingTrajectory("swing", 0.05, T, c.swing_lead); });
   Construct("kinwbc_max_step: ", [&] { KinWbc("kinwbc", c.tasks, c.kinwbc_max_step, T); });
   const TrunkPlannerConfig& tr = c.trunk;

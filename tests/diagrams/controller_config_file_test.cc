@@ -27,6 +27,8 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   LoadControllerConfig(DefaultControllerConfigPath(), &loaded);
   EXPECT_EQ(loaded.period_s, defaults.period_s);
   EXPECT_EQ(loaded.swing_height, defaults.swing_height);
+  EXPECT_EQ(loaded.command_limit.accel, defaults.command_limit.accel);
+  EXPECT_EQ(loaded.command_limit.step_max, defaults.command_limit.step_max);
   EXPECT_EQ(loaded.swing_lead.lead_min, defaults.swing_lead.lead_min);
   EXPECT_EQ(loaded.swing_lead.lead_from, defaults.swing_lead.lead_from);
   EXPECT_EQ(loaded.swing_lead.lead_to, defaults.swing_lead.lead_to);

@@ -47,5 +47,20 @@ TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
   EXPECT_EQ(r.summary.qp_failures, 0);
 }
 
+// Steeper than the controller's limit (0.3 m/s^2): 0 -> max in 1 s, held, max -> min in 2 s.
+// The limited command reaches 0.8 at ~2.7 s and -1.0 at ~15 s; the walk overshoots the end of
+// the ramp (0.94 m/s mean over 4-6 s), so each hold is judged after it settles.
+TEST(SpeedProfile, FasterThanTheLimitWalksFromMaxToMin) {
+  WalkOptions o;
+  o.speed_profile = ParseSpeedProfile("0:0,1:0.8,9:0.8,11:-1.0,20:-1.0", kMinWalkSpeed, kMaxWalkSpeed);
+  o.duration_s = 20.0;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  EXPECT_NEAR(MeanVx(r, 6.5, 9.0), kMaxWalkSpeed, 0.08);
+  EXPECT_NEAR(MeanVx(r, 17.0, 19.9), kMinWalkSpeed, 0.08);
+  EXPECT_LE(r.summary.max_abs_pitch, 0.2);
+  EXPECT_EQ(r.summary.qp_failures, 0);
+}
+
 }  // namespace
 }  // namespace braver
