@@ -17,6 +17,16 @@ double MeanVx(const WalkResult& r, double t0, double t1) {
   return (x[i1] - x[i0]) / (t[i1] - t[i0]);
 }
 
+// A 20 s walk along `profile` (t:v knots); fails the test if it fell.
+WalkResult WalkProfile(const char* profile) {
+  WalkOptions o;
+  o.speed_profile = ParseSpeedProfile(profile, kMinWalkSpeed, kMaxWalkSpeed);
+  o.duration_s = 20.0;
+  WalkResult r = RunWalk(o);
+  EXPECT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  return r;
+}
+
 class RangeEnd : public ::testing::TestWithParam<double> {};
 
 TEST_P(RangeEnd, WalksTwentySecondsFromAStepCommand) {
@@ -34,11 +44,8 @@ INSTANTIATE_TEST_SUITE_P(Accepted, RangeEnd, ::testing::Values(kMinWalkSpeed, kM
 
 // 0 -> 0.7 m/s over 3 s, held, then down through 0 to -0.5 m/s over 4 s, held, back to 0.
 TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
-  WalkOptions o;
-  o.speed_profile = ParseSpeedProfile("0:0,3:0.7,8:0.7,12:-0.5,16:-0.5,18:0", kMinWalkSpeed, kMaxWalkSpeed);
-  o.duration_s = 20.0;
-  const WalkResult r = RunWalk(o);
-  ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  const WalkResult r = WalkProfile("0:0,3:0.7,8:0.7,12:-0.5,16:-0.5,18:0");
+  if (r.summary.fell) return;
   EXPECT_NEAR(MeanVx(r, 5.0, 8.0), 0.7, 0.07);
   EXPECT_NEAR(MeanVx(r, 13.5, 16.0), -0.5, 0.07);
   EXPECT_NEAR(MeanVx(r, 19.0, 19.9), 0.0, 0.1);
@@ -51,11 +58,8 @@ TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
 // The limited command reaches 0.8 at ~2.7 s and -1.0 at ~15 s; the walk overshoots the end of
 // the ramp (0.94 m/s mean over 4-6 s), so each hold is judged after it settles.
 TEST(SpeedProfile, FasterThanTheLimitWalksFromMaxToMin) {
-  WalkOptions o;
-  o.speed_profile = ParseSpeedProfile("0:0,1:0.8,9:0.8,11:-1.0,20:-1.0", kMinWalkSpeed, kMaxWalkSpeed);
-  o.duration_s = 20.0;
-  const WalkResult r = RunWalk(o);
-  ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
+  const WalkResult r = WalkProfile("0:0,1:0.8,9:0.8,11:-1.0,20:-1.0");
+  if (r.summary.fell) return;
   EXPECT_NEAR(MeanVx(r, 6.5, 9.0), kMaxWalkSpeed, 0.08);
   EXPECT_NEAR(MeanVx(r, 17.0, 19.9), kMinWalkSpeed, 0.08);
   EXPECT_LE(r.summary.max_abs_pitch, 0.2);
