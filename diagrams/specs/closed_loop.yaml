@@ -11,6 +11,7 @@ systems:
     diagram:
       systems:
         - {name: robot_model, type: RobotModel}
+        - {name: command_limit, type: CommandRateLimiter}      # v_d acceleration limit
         - {name: gait_scheduler, type: GaitScheduler}
         - {name: foot_placement, type: FootPlacement}
         - {name: swing_trajectory, type: SwingTrajectory, lift_height: 0.05}
@@ -20,6 +21,9 @@ systems:
         - {name: torque_qp, type: TorqueQP, solver: dense}    # eq. 29
         - {name: joint_feedback, type: JointFeedback}         # eqs. 30-31
       connections:
+        - robot_model.model -> gait_scheduler.model
+        - command_limit.out -> foot_placement.command
+        - command_limit.out -> trunk_planner.command
         - robot_model.model -> foot_placement.model
         - gait_scheduler.gait -> foot_placement.gait
         - gait_scheduler.gait -> swing_trajectory.gait
@@ -45,7 +49,7 @@ systems:
         inputs:
           state: [robot_model.state, joint_feedback.state]
           external_wrench: [trunk_planner.external_wrench, foot_placement.external_wrench]  # W_ext of eq. 21
-          command: [foot_placement.command, trunk_planner.command]
+          command: command_limit.in
         outputs:
           tau: joint_feedback.tau
           joint_command: torque_qp.command

@@ -20,6 +20,11 @@ void ReadParams(const Params& p, GaitConfig* c) {
   Num(p, "load_start_s", &c->load_start_s);
 }
 
+void ReadParams(const Params& p, CommandLimitConfig* c) {
+  Num(p, "accel", &c->accel);
+  Num(p, "step_max", &c->step_max);
+}
+
 void ReadParams(const Params& p, FootPlacementConfig* c) {
   for (auto [k, v] : {std::pair{"k_v", &c->k_v}, {"k_i", &c->k_i}, {"max_integral", &c->max_integral}, {"integral_band", &c->integral_band},
                       {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width},

@@ -9,6 +9,7 @@
 namespace braver {
 
 void ReadParams(const Params& p, GaitConfig* c);
+void ReadParams(const Params& p, CommandLimitConfig* c);
 void ReadParams(const Params& p, FootPlacementConfig* c);
 void ReadParams(const Params& p, SwingLeadConfig* c);
 void ReadParams(const Params& p, TrunkPlannerConfig* c);

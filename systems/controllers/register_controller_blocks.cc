@@ -3,6 +3,7 @@
 #include "plants/robot_model.h"
 #include "plants/urdf_model.h"
 #include "solvers/ipopt_qp_solver.h"
+#include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/controller_params.h"
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
@@ -39,6 +40,10 @@ void RegisterControllerBlocks(BlockRegistry& r) {
   r.Register("GaitScheduler", "walking gait: phase and planned contact per leg (T 0.4 s, duty 0.55)",
              WithConfig<GaitConfig>([](const std::string& n, const Params& p, const GaitConfig& c) {
                return std::make_unique<GaitScheduler>(n, c, Period(p));
+             }));
+  r.Register("CommandRateLimiter", "acceleration limit on the commanded vx, vy (m/s^2; yaw rate passes)",
+             WithConfig<CommandLimitConfig>([](const std::string& n, const Params& p, const CommandLimitConfig& c) {
+               return std::make_unique<CommandRateLimiter>(n, c, Period(p));
              }));
   r.Register("FootPlacement", "touch-down targets: Raibert + capture point + integral term",
              WithConfig<FootPlacementConfig>([](const std::string& n, const Params& p, const FootPlacementConfig& c) {
