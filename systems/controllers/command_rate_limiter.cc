@@ -16,7 +16,7 @@ CommandRateLimiter::CommandRateLimiter(std::string name, const CommandLimitConfi
     throw InputError("command limit: command_step_max must be a finite number >= 0 (m/s), got " + std::to_string(c.step_max));
   }
   DeclarePeriod(period_s);
-  in_ = DeclareInput<Eigen::Vector3d>("in", "m/s");
+  in_ = DeclareInput<Eigen::Vector3d>("in", "m/s", Eigen::Vector3d::Zero());  // unconnected: stand still
   out_ = DeclareOutput<Eigen::Vector3d>("out", "m/s", &CommandRateLimiter::Calc, {in_.index});
   memory_ = DeclareState<Memory>("memory", Memory{});
 }

@@ -8,7 +8,7 @@
 // Why: a speed step of 0.8 m/s from standing overshot (1.07 m/s mean) and fell at 2.1 s; the
 // same speed reached by a 2.5 s ramp walked 20 s (measured, README `run walk`).
 //
-// Ports: input in Vector<3> (vx, vy m/s world; yaw rate rad/s); output out Vector<3>, the same
+// Ports: input in Vector<3> (vx, vy m/s world; yaw rate rad/s; default zero); output out Vector<3>, the same
 // with vx, vy limited; feedthrough from `in`.
 #include <string>
 
