@@ -11,6 +11,7 @@
 #include <new>
 
 #include "systems/estimators/base_state_estimator.h"
+#include "systems/estimators/mahony_filter.h"
 #include "systems/estimators/low_lag_estimator.h"
 #include "systems/estimators/proposed_estimator.h"
 #include "systems/framework/diagram_builder.h"
@@ -82,6 +83,7 @@ TEST(Estimators, TicksAllocateNothing) {
   auto& gm = b.Add(BuildBaselineEstimator());
   auto& low = b.Add(BuildLowLagEstimator());  // its gait noise cancellers learn from 0.4 s on
   auto& base = b.Add<BaseStateEstimator>("base", model);
+  auto& mahony = b.Add<MahonyFilter>("mahony");  // its gait-cycle ring buffers are sized once, at construction
   b.Connect(state.y(), mb.state());
   for (System* d : {static_cast<System*>(&est), static_cast<System*>(&gm), static_cast<System*>(&low)}) {
     b.Connect(mb.model(), d->GetInput<ModelView>("model"));
@@ -93,6 +95,8 @@ TEST(Estimators, TicksAllocateNothing) {
   b.Connect(imu.y(), base.imu());
   b.Connect(joints.y(), base.joints());
   b.Connect(gait.y(), base.gait());
+  b.Connect(imu.y(), mahony.imu_in());
+  b.Connect(base.state(), mahony.state_in());
   auto diagram = b.Build();
   Simulator sim(*diagram);
   sim.Initialize();
@@ -105,8 +109,9 @@ TEST(Estimators, TicksAllocateNothing) {
   EXPECT_TRUE(sim.context().Get(est.GetOutput<V6>("wrench")).allFinite());
   EXPECT_TRUE(sim.context().Get(low.GetOutput<V6>("wrench")).allFinite());
   EXPECT_TRUE(sim.context().Get(base.state()).q.allFinite());
+  EXPECT_TRUE(sim.context().Get(mahony.imu()).rotation.allFinite());
   std::printf("[ measured ] one 2 ms tick of sources, model, proposed estimator, baseline, low-lag estimator and "
-              "base state estimator: %.1f us\n", wall / 1000.0 * 1e6);
+              "base state estimator and attitude filter: %.1f us\n", wall / 1000.0 * 1e6);
 }
 
 }  // namespace
