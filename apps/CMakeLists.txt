@@ -4,6 +4,7 @@ list(FILTER _srcs EXCLUDE REGEX "main\\.cc$")
 include(viewer/viewer.cmake)  # the replay page, embedded as build/apps/replay_template.cc
 add_library(braver_app_lib STATIC ${_srcs} ${REPLAY_TEMPLATE_CC})
 target_link_libraries(braver_app_lib PUBLIC braver_reports braver_diagrams braver_sweeps CLI11::CLI11)
+braver_fuzz_coverage(braver_app_lib)
 find_package(ZLIB REQUIRED)  # the replay page's packed log (ColumnPacker)
 target_link_libraries(braver_app_lib PRIVATE ZLIB::ZLIB)
 target_include_directories(braver_app_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>

@@ -2,8 +2,12 @@
 #
 #   BRAVER_SANITIZE=ON: ASan (with LeakSanitizer) + UBSan, halting at UBSan's first report, -O1
 #     with line tables only (-g1: enough for the stack traces of the reports).
-#   BRAVER_FUZZ=ON (clang): every library also instrumented for libFuzzer's coverage
-#     (-fsanitize=fuzzer-no-link); tests/fuzz adds the fuzz_<parser> programs.
+#   BRAVER_FUZZ=ON (clang): the code the parsers run instrumented for libFuzzer's coverage
+#     (-fsanitize=fuzzer-no-link; BRAVER_FUZZ_COVERAGE_DIRS and _SOURCES below); tests/fuzz adds
+#     the fuzz_<parser> programs. The tick path (solvers, controllers, estimators, sensors, the
+#     plants' dynamics) stays without coverage: its counters and comparison hooks made the
+#     sanitized suite 2.5x slower (solvers_dense_qp_solver_test, -O1: 7.3 s of CPU with them,
+#     2.9 s without; the normal build 0.43 s), and no fuzzed input reaches it.
 #   Both (scripts/sanitize-tree, build-sanitize/): ONE clang tree serves the sanitized suite and
 #     the fuzz harnesses, so CI builds one extra tree, not two.
 #
@@ -21,11 +25,7 @@ endif()
 if(BRAVER_SANITIZE OR BRAVER_FUZZ)
   set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
   set(CMAKE_C_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
-  set(_braver_san address,undefined)
-  if(BRAVER_FUZZ)
-    set(_braver_san fuzzer-no-link,${_braver_san})
-  endif()
-  add_compile_options(-fsanitize=${_braver_san} -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   # BRAVER_SANITIZE_LINK_FLAGS: what a program linking these libraries needs (also the install
   # test's consumer project, tests/install/install_test.cmake).
   set(BRAVER_SANITIZE_LINK_FLAGS -fsanitize=address,undefined)
@@ -43,6 +43,36 @@ if(BRAVER_SANITIZE OR BRAVER_FUZZ)
   endif()
   add_link_options(${BRAVER_SANITIZE_LINK_FLAGS})
 endif()
+
+# Coverage for the fuzzers (BRAVER_FUZZ=ON): whole libraries (folders relative to the source root,
+# braver_library and apps/) and single sources of the others, every file a fuzzed parser runs
+# (tests/fuzz: the URDF loader, the disturbance grammar, the plant and controller configs and
+# their checks, diagram specs and the block parameters, the sweep file, the model state JSON).
+set(BRAVER_FUZZ_COVERAGE_DIRS systems/framework systems/primitives diagrams sweeps apps)
+set(BRAVER_FUZZ_COVERAGE_SOURCES plants/urdf_model.cc plants/disturbance_spec.cc plants/plant_config.cc
+    plants/model_error.cc plants/register_plant_blocks.cc systems/controllers/controller_config_check.cc
+    systems/controllers/register_controller_blocks.cc systems/estimators/register_estimator_blocks.cc
+    systems/sensors/register_sensor_blocks.cc)
+# braver_fuzz_coverage(TARGET): called for every library (braver_library, apps/CMakeLists.txt).
+function(braver_fuzz_coverage target)
+  if(NOT BRAVER_FUZZ)
+    return()
+  endif()
+  file(RELATIVE_PATH _rel ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  if(_rel IN_LIST BRAVER_FUZZ_COVERAGE_DIRS)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    return()
+  endif()
+  foreach(f ${BRAVER_FUZZ_COVERAGE_SOURCES})
+    get_filename_component(_dir ${f} DIRECTORY)
+    if(_dir STREQUAL _rel)
+      if(NOT EXISTS ${CMAKE_SOURCE_DIR}/${f})
+        message(FATAL_ERROR "cmake/sanitize.cmake: BRAVER_FUZZ_COVERAGE_SOURCES names ${f}, which does not exist")
+      endif()
+      set_property(SOURCE ${CMAKE_SOURCE_DIR}/${f} APPEND PROPERTY COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+    endif()
+  endforeach()
+endfunction()
 
 # CMAKE_UNITY_BUILD=ON (scripts/sanitize-tree): each library compiles as a few large sources.
 # These sources have a file-local helper whose name another source of the same library also
