@@ -11,6 +11,7 @@
 #include "apps/graph_command.h"
 #include "apps/model_command.h"
 #include "apps/reproduce_command.h"
+#include "apps/rt_check_command.h"
 #include "apps/run_command.h"
 #include "apps/sweep_command.h"
 #include "apps/version.h"
@@ -46,6 +47,7 @@ const std::vector<Command>& Commands() {
       {"sweep", "run many points as processes: braver sweep FILE.yaml --out DIR [--jobs N] [--backend local|parallel|slurm]; braver sweep push-map", SweepCommand},
       {"reproduce", "the paper reproduced: every experiment, then DIR/report.html and report.md (braver reproduce --help)", ReproduceCommand},
       {"reproduce-part", "one part of reproduce (run by its pool)", ReproducePartCommand},
+      {"rt-check", "the machine's real-time floor: an empty 500 Hz loop paced like run walk --realtime: braver rt-check [--seconds 60] [--rt-priority N] [--work-us W]", RtCheckCommand},
       {"compare-logs", "two logs column by column: braver compare-logs A.csv B.csv [--tol 1e-9] (exit 1 if they differ)", CompareLogsCommand},
       {"test", "build and run the whole test suite (ctest); --sanitize: under ASan and UBSan", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},

@@ -145,15 +145,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "")
             << (r.summary.diverged ? " (the simulation diverged: " + r.summary.reason + ")" : "") << "\n";
-  if (r.summary.realtime) {
-    const RealtimeStats& rt = *r.summary.realtime;
-    std::printf("real-time: %ld samples of %.1f ms, %ld deadline misses; latency median %.1f us, p99 %.1f us, p99.9 %.1f us, "
-                "max %.1f us; compute p99 %.1f us (%s%s)\n",
-                rt.samples, rt.period_s * 1e3, rt.misses, rt.latency_us.median, rt.latency_us.p99, rt.latency_us.p999,
-                rt.latency_us.max, rt.compute_us.p99, rt.scheduler.c_str(), rt.memory_locked ? ", memory locked" : "");
-    if (!rt.setup.empty()) std::printf("real-time: %s\n", rt.setup.c_str());
-    std::fflush(stdout);
-  }
+  if (r.summary.realtime) std::cout << DescribeRealtimeStats(*r.summary.realtime) << std::flush;
   if (plot) {
     WritePlots(log, out);
     std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";

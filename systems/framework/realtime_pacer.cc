@@ -7,11 +7,24 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "systems/framework/input_error.h"
 
 namespace braver {
+
+std::string DescribeRealtimeStats(const RealtimeStats& s) {
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "real-time: %ld samples of %.1f ms, %ld deadline misses; latency median %.1f us, p99 %.1f us, p99.9 %.1f us, "
+                "max %.1f us; compute p99 %.1f us (%s%s)\n",
+                s.samples, s.period_s * 1e3, s.misses, s.latency_us.median, s.latency_us.p99, s.latency_us.p999,
+                s.latency_us.max, s.compute_us.p99, s.scheduler.c_str(), s.memory_locked ? ", memory locked" : "");
+  std::string out = line;
+  if (!s.setup.empty()) out += "real-time: " + s.setup + "\n";
+  return out;
+}
 namespace {
 
 constexpr long kNsPerS = 1000000000L;

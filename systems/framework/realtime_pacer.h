@@ -43,6 +43,11 @@ struct RealtimeStats {
   std::string setup;           // what was asked for and what the system refused, "" if nothing
 };
 
+// The figures in two lines for a person: "real-time: N samples of T ms, M deadline misses; latency
+// median ... us; compute p99 ... us (scheduler, memory locked)\n" and, if the system refused
+// what was asked, "real-time: <setup>\n".
+std::string DescribeRealtimeStats(const RealtimeStats& s);
+
 // Nearest-rank percentiles of `v` (reordered): the value at rank ceil(p n), 1-based.
 Percentiles ComputePercentiles(std::vector<double>& v);
 
