@@ -89,10 +89,14 @@ std::unique_ptr<Diagram> BuildNode(const YAML::Node& spec, const std::string& na
     if (const YAML::Node ins = ex["inputs"]) {
       for (auto it = ins.begin(); it != ins.end(); ++it) {
         const std::string port = it->first.Scalar();
-        if (it->second.IsSequence()) {
-          for (const YAML::Node& t : it->second) b.ExportInput(t.Scalar(), port, At(source, t));
+        // A copy (a handle): `it->second` lives in the temporary that the iterator's operator->
+        // returns, which a range-for over it would outlive (ASan: stack-use-after-scope, found
+        // by fuzz_diagram_spec).
+        const YAML::Node targets = it->second;
+        if (targets.IsSequence()) {
+          for (const YAML::Node& t : targets) b.ExportInput(t.Scalar(), port, At(source, t));
         } else {
-          b.ExportInput(it->second.Scalar(), port, At(source, it->second));
+          b.ExportInput(targets.Scalar(), port, At(source, targets));
         }
       }
     }
