@@ -38,11 +38,12 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
                              double commanded_speed, double wall_s);
 
 // The forward speeds (m/s) that walk 20 s from a standing start under a step command, with the
-// controller's command rate limit (CommandRateLimiter: 0.3 m/s^2, 0.3 m/s at once). Measured:
-// -1.2 and 0.85 walk, 0.9 falls at 3.7 s (the plain quintic swing lags and touches down short);
-// without the limit 0.8 fell at 2.1 s and -1.0 at 0.8 s. Every command's --speed and
-// --speed-profile accept this range only.
-constexpr double kMinWalkSpeed = -1.0, kMaxWalkSpeed = 0.8;
+// controller's command rate limit (CommandRateLimiter: 0.3 m/s^2, 0.3 m/s at once) and the swing
+// gains scheduled on the commanded speed (TaskGains::kp_swing_fast, whole_body_planner.h).
+// Measured: every 0.1 m/s from -1.2 to 1.0 walks; 1.1 falls at 4.0 s and 1.2 at 3.8 s; without
+// the swing schedule 0.9 fell at 3.7 s (the swing lagged and touched down short). Every command's
+// --speed and --speed-profile accept this range only.
+constexpr double kMinWalkSpeed = -1.0, kMaxWalkSpeed = 1.0;
 
 // The yaw rates (rad/s) `--yaw-rate` accepts (measured: 3 rad/s either way walks 20 s at 0 and
 // +-0.1 m/s, mean rate within 0.2 % of the command; larger rates were not tried).

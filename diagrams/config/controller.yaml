@@ -60,6 +60,10 @@ tasks:                     # eqs. 24-28 and KinWBC (systems/controllers/whole_bo
   kp_swing: [900, 900, 900]
   kd_swing: [60, 60, 60]
   damping: 0.001           # lambda of the damped inverses
+  kp_swing_fast: [2500, 2500, 2500]   # 1/s^2, swing gains at and above swing_fast_to (whole_body_planner.h)
+  kd_swing_fast: [100, 100, 100]      # 1/s
+  swing_fast_from: 0.5     # m/s of commanded |v_xy|: at or below it kp_swing, kd_swing exactly
+  swing_fast_to: 1.0       # m/s: from here on the fast gains (blended linearly between)
 
 torque_qp:                 # eq. 29 (systems/controllers/torque_qp.h)
   w1: [1, 1, 1, 1, 1, 1]   # floating-base wrench deviation

@@ -7,6 +7,7 @@
 
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/swing_trajectory.h"
+#include "systems/controllers/whole_body_planner.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -68,6 +69,7 @@ void CheckControllerConfig(const ControllerConfig& c, double base_step_s) {
                              {"kp_swing", &g.kp_swing}, {"kd_swing", &g.kd_swing}})
     Require(std::string("tasks: ") + k, *v, nonneg, ">= 0");
   Require("tasks: damping", g.damping, pos, "> 0");
+  Construct("tasks: ", [&] { CheckSwingSchedule(g); });
   const TorqueQpConfig& q = c.torque_qp;
   Require("torque_qp: w1", q.w1, pos, "> 0");
   Require("torque_qp: w2", q.w2, pos, "> 0");

@@ -60,6 +60,10 @@ void ReadParams(const Params& p, TaskGains* c) {
   Vec(p, "kp_swing", &c->kp_swing);
   Vec(p, "kd_swing", &c->kd_swing);
   Num(p, "damping", &c->damping);
+  Vec(p, "kp_swing_fast", &c->kp_swing_fast);
+  Vec(p, "kd_swing_fast", &c->kd_swing_fast);
+  Num(p, "swing_fast_from", &c->swing_fast_from);
+  Num(p, "swing_fast_to", &c->swing_fast_to);
 }
 
 void ReadParams(const Params& p, TorqueQpConfig* c) {

@@ -1,5 +1,9 @@
 #include "systems/controllers/whole_body_planner.h"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 #include "systems/controllers/spd_inverse.h"
 #include "systems/controllers/task_hierarchy.h"
 #include "systems/controllers/trunk_planner.h"
@@ -33,7 +37,13 @@ int FillTasks(const RobotModel& m, const GaitState& g, const BodyReference& body
   tasks[2].error = body.com - m.com_position();
   tasks[2].xd = body.com_vel;
   tasks[2].xdd = k.kp_com.cwiseProduct(tasks[2].error) + k.kd_com.cwiseProduct(body.com_vel - m.com_velocity());
-  // 4. Swing feet.
+  // 4. Swing feet, gains scheduled on the commanded speed (exactly kp_swing, kd_swing for u = 0).
+  const double u = SwingGainBlend(k, body.com_vel.head<2>().norm());
+  Eigen::Vector3d kp = k.kp_swing, kd = k.kd_swing;
+  if (u > 0.0) {
+    kp += u * (k.kp_swing_fast - k.kp_swing);
+    kd += u * (k.kd_swing_fast - k.kd_swing);
+  }
   rows = 0;
   for (int i = 0; i < kNumLegs; ++i) rows += g.stance[i] ? 0 : 3;
   if (rows == 0) return 3;
@@ -48,14 +58,41 @@ int FillTasks(const RobotModel& m, const GaitState& g, const BodyReference& body
     tasks[3].error.segment(r, 3) = swing.p[i] - p;
     tasks[3].xd.segment(r, 3) = swing.v[i];
     tasks[3].xdd.segment(r, 3) =
-        swing.a[i] + k.kp_swing.cwiseProduct(swing.p[i] - p) + k.kd_swing.cwiseProduct(swing.v[i] - pd);
+        swing.a[i] + kp.cwiseProduct(swing.p[i] - p) + kd.cwiseProduct(swing.v[i] - pd);
     r += 3;
   }
   return 4;
 }
 
+double SwingGainBlend(const TaskGains& k, double speed) {
+  return std::clamp((speed - k.swing_fast_from) / (k.swing_fast_to - k.swing_fast_from), 0.0, 1.0);
+}
+
+void CheckSwingSchedule(const TaskGains& k) {
+  const auto str = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (!(k.kp_swing_fast(i) >= 0.0 && std::isfinite(k.kp_swing_fast(i)))) {
+      throw InputError("kp_swing_fast must be finite and >= 0 (1/s^2), got " + str(k.kp_swing_fast(i)) + " (entry " + std::to_string(i) + ")");
+    }
+    if (!(k.kd_swing_fast(i) >= 0.0 && std::isfinite(k.kd_swing_fast(i)))) {
+      throw InputError("kd_swing_fast must be finite and >= 0 (1/s), got " + str(k.kd_swing_fast(i)) + " (entry " + std::to_string(i) + ")");
+    }
+  }
+  if (!(k.swing_fast_from >= 0.0 && std::isfinite(k.swing_fast_from))) {
+    throw InputError("swing_fast_from must be finite and >= 0 m/s, got " + str(k.swing_fast_from));
+  }
+  if (!(k.swing_fast_to > k.swing_fast_from && std::isfinite(k.swing_fast_to))) {
+    throw InputError("swing_fast_to must be finite and > swing_fast_from (" + str(k.swing_fast_from) + " m/s), got " + str(k.swing_fast_to));
+  }
+}
+
 WholeBodyPlanner::WholeBodyPlanner(std::string name, const TaskGains& gains, double period_s)
     : System(std::move(name)), gains_(gains) {
+  CheckSwingSchedule(gains);
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
   gait_ = DeclareInput<GaitState>("gait");

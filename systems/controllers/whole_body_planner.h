@@ -6,6 +6,16 @@
 //   3. CoM position:        c_ddot^d = Kp_c (c^d - c) + Kd_c (c_dot^d - c_dot)  (J_com; J_com_dot v
 //                           neglected)
 //   4. swing foot:          p_ddot^d + Kp_s (p^d - p) + Kd_s (p_dot^d - p_dot)  (J_sw, J_sw_dot v)
+//      with the swing gains scheduled on the commanded horizontal speed |v_d| (body.com_vel):
+//        u = clamp((|v_d| - fast_from) / (fast_to - fast_from), 0, 1)
+//        Kp_s = kp_swing + u (kp_swing_fast - kp_swing),  Kd_s likewise
+//      so every walk commanded at or below fast_from (0.5 m/s) uses kp_swing, kd_swing exactly.
+//      Why: a fast swing (steps of 0.4 m in T_sw = 0.18 s, foot speeds above 4 m/s at 0.8 m/s)
+//      lags its reference with Kp_s 900 (30 rad/s): measured at 0.8 m/s the foot was 2.7 cm
+//      behind (and 5 mm below) when it touched the ground at 87 % of the swing and stopped there,
+//      3.5 cm short of its target; landing short speeds the walk up (0.95 m/s at 0.8 commanded),
+//      which lengthens the next step: at 0.9 m/s the shortfall grew to 7.8 cm and the walk fell at
+//      3.7 s. With 2500 (50 rad/s, critically damped by 100) 1.0 m/s walks (README `run walk`).
 // Recursion (eqs. 27-28, dynamically consistent inverses J^{M+} = M^-1 J' (J M^-1 J')^-1):
 //   q_ddot_1 = J_1^{M+} (x_ddot_1^d - J_1_dot v),  N_1 = I - J_1^{M+} J_1
 //   J_{i|pre} = J_i N_{i-1};  q_ddot_i = q_ddot_{i-1} + J_{i|pre}^{M+} (x_ddot_i^d - J_i_dot v - J_i q_ddot_{i-1})
@@ -31,7 +41,16 @@ struct TaskGains {
   Eigen::Vector3d kp_com{0.0, 0.0, 300.0}, kd_com{4.0, 4.0, 30.0};          // 1/s^2, 1/s
   Eigen::Vector3d kp_swing{900.0, 900.0, 900.0}, kd_swing{60.0, 60.0, 60.0};  // 1/s^2, 1/s
   double damping = 1e-3;  // lambda of the damped inverses
+  // The swing gains at and above fast_to (m/s of commanded horizontal speed), blended in from
+  // fast_from (see the header). fast_from >= 0, fast_to > fast_from.
+  Eigen::Vector3d kp_swing_fast{2500.0, 2500.0, 2500.0}, kd_swing_fast{100.0, 100.0, 100.0};  // 1/s^2, 1/s
+  double swing_fast_from = 0.5, swing_fast_to = 1.0;  // m/s
 };
+
+// The blend u in [0, 1] of the fast swing gains at commanded horizontal speed `speed` (m/s).
+double SwingGainBlend(const TaskGains& gains, double speed);
+// Throws InputError naming the key unless the schedule's keys are valid (see TaskGains).
+void CheckSwingSchedule(const TaskGains& gains);
 
 // The tasks of the hierarchy in priority order (contact first); returns the number of tasks.
 // Fills J, J_dot v, the commanded accelerations, the position errors and the task velocities.

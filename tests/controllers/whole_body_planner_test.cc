@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <string>
 #include <memory>
 
 #include "systems/controllers/trunk_planner.h"
@@ -94,10 +96,10 @@ struct Harness {
     return gains.kp_com.cwiseProduct(body.com - model.com_position()) +
            gains.kd_com.cwiseProduct(body.com_vel - model.com_velocity());
   }
-  Vector3d SwingCommand(int i) const {
+  Vector3d SwingCommand(int i) const { return SwingCommand(i, gains.kp_swing, gains.kd_swing); }
+  Vector3d SwingCommand(int i, const Vector3d& kp, const Vector3d& kd) const {
     const Vector3d pd = model.foot_jacobian(i) * state.v;
-    return swing.a[i] + gains.kp_swing.cwiseProduct(swing.p[i] - model.foot_position(i)) +
-           gains.kd_swing.cwiseProduct(swing.v[i] - pd);
+    return swing.a[i] + kp.cwiseProduct(swing.p[i] - model.foot_position(i)) + kd.cwiseProduct(swing.v[i] - pd);
   }
   Vector3d FootAcceleration(int i, const Vector12d& qdd) const {
     return model.foot_jacobian(i) * qdd + model.foot_jacobian_dot_v(i);
@@ -234,6 +236,68 @@ TEST(FillTasks, DimensionsAndContentsPerGait) {
   EXPECT_LT((tasks[3].xdd - h.SwingCommand(kRight)).norm(), 1e-12);
   EXPECT_LT((tasks[3].error - (h.swing.p[kRight] - m.foot_position(kRight))).norm(), 1e-15);
   EXPECT_LT((tasks[3].xd - h.swing.v[kRight]).norm(), 1e-15);
+}
+
+// The swing gains' speed schedule: u = clamp((|v_d| - from) / (to - from), 0, 1) on the
+// horizontal commanded speed, forward or backward alike.
+TEST(SwingGainBlend, IsTheClampedLinearRampOfTheCommandedSpeed) {
+  TaskGains g;
+  g.swing_fast_from = 0.5;
+  g.swing_fast_to = 1.0;
+  EXPECT_EQ(SwingGainBlend(g, 0.0), 0.0);
+  EXPECT_EQ(SwingGainBlend(g, 0.5), 0.0);
+  EXPECT_NEAR(SwingGainBlend(g, 0.6), 0.2, 1e-15);
+  EXPECT_NEAR(SwingGainBlend(g, 0.75), 0.5, 1e-15);
+  EXPECT_EQ(SwingGainBlend(g, 1.0), 1.0);
+  EXPECT_EQ(SwingGainBlend(g, 3.0), 1.0);
+}
+
+TEST(FillTasks, SwingGainsFollowTheCommandedSpeed) {
+  Harness h(WalkingState());
+  h.gains.kp_swing = Vector3d(900, 800, 700);
+  h.gains.kd_swing = Vector3d(60, 50, 40);
+  h.gains.kp_swing_fast = Vector3d(2500, 2000, 1500);
+  h.gains.kd_swing_fast = Vector3d(100, 90, 80);
+  Task tasks[4];
+  // At or below swing_fast_from (0.5 m/s, here 0.3 forward and 0.4 sideways): kp_swing exactly.
+  h.body.com_vel = Vector3d(0.3, -0.4, 0.0);
+  ASSERT_EQ(FillTasks(h.model, SingleSupport(kRight), h.body, h.swing, h.gains, tasks), 4);
+  EXPECT_EQ(Vector3d(tasks[3].xdd), h.SwingCommand(kRight));
+  // Halfway (|v_d| = 0.75 backward): the mean of both gain sets.
+  h.body.com_vel = Vector3d(-0.75, 0.0, 0.0);
+  FillTasks(h.model, SingleSupport(kRight), h.body, h.swing, h.gains, tasks);
+  const Vector3d kp_mid(1700, 1400, 1100), kd_mid(80, 70, 60);
+  EXPECT_LT((tasks[3].xdd - h.SwingCommand(kRight, kp_mid, kd_mid)).norm(), 1e-9 * tasks[3].xdd.norm());
+  // From swing_fast_to on: the fast gains; the other tasks do not change with the speed's gains.
+  h.body.com_vel = Vector3d(1.2, 0.0, 0.0);
+  FillTasks(h.model, SingleSupport(kRight), h.body, h.swing, h.gains, tasks);
+  EXPECT_LT((tasks[3].xdd - h.SwingCommand(kRight, h.gains.kp_swing_fast, h.gains.kd_swing_fast)).norm(), 1e-9 * tasks[3].xdd.norm());
+  EXPECT_LT((tasks[1].xdd - h.OrientationCommand()).norm(), 1e-12);
+  EXPECT_GT((tasks[3].xdd - h.SwingCommand(kRight)).norm(), 1.0);  // the schedule is not a no-op here
+}
+
+TEST(WholeBodyPlanner, RejectsABadSwingScheduleNamingTheKey) {
+  const auto message = [](const TaskGains& g) -> std::string {
+    try {
+      WholeBodyPlanner("wbp", g, kPeriod);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  TaskGains g;
+  g.swing_fast_to = 0.5;  // == swing_fast_from
+  EXPECT_NE(message(g).find("swing_fast_to must be finite and > swing_fast_from"), std::string::npos) << message(g);
+  g = TaskGains{};
+  g.swing_fast_from = -0.1;
+  EXPECT_NE(message(g).find("swing_fast_from"), std::string::npos) << message(g);
+  g = TaskGains{};
+  g.kp_swing_fast(2) = -1.0;
+  EXPECT_NE(message(g).find("kp_swing_fast must be finite and >= 0 (1/s^2), got -1 (entry 2)"), std::string::npos) << message(g);
+  g = TaskGains{};
+  g.kd_swing_fast(0) = std::nan("");
+  EXPECT_NE(message(g).find("kd_swing_fast"), std::string::npos) << message(g);
+  EXPECT_EQ(message(TaskGains{}), "(no error)");
 }
 
 }  // namespace

@@ -75,6 +75,10 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   EXPECT_EQ(loaded.tasks.kp_swing, defaults.tasks.kp_swing);
   EXPECT_EQ(loaded.tasks.kd_swing, defaults.tasks.kd_swing);
   EXPECT_EQ(loaded.tasks.damping, defaults.tasks.damping);
+  EXPECT_EQ(loaded.tasks.kp_swing_fast, defaults.tasks.kp_swing_fast);
+  EXPECT_EQ(loaded.tasks.kd_swing_fast, defaults.tasks.kd_swing_fast);
+  EXPECT_EQ(loaded.tasks.swing_fast_from, defaults.tasks.swing_fast_from);
+  EXPECT_EQ(loaded.tasks.swing_fast_to, defaults.tasks.swing_fast_to);
   EXPECT_EQ(loaded.torque_qp.w1, defaults.torque_qp.w1);
   EXPECT_EQ(loaded.torque_qp.w2, defaults.torque_qp.w2);
   EXPECT_EQ(loaded.torque_qp.w_force, defaults.torque_qp.w_force);
@@ -112,6 +116,8 @@ TEST(ControllerConfigFile, OutOfRangeValuesNameTheFileAndTheKey) {
   EXPECT_THAT(ErrorOf("swing_height: 0.5\n"), HasSubstr("c.yaml: swing_height: swing trajectory: lift height must be in [0, 0.3) m"));
   EXPECT_THAT(ErrorOf("kinwbc_max_step: 0\n"), HasSubstr("c.yaml: kinwbc_max_step: KinWBC: max_step must be > 0 rad"));
   EXPECT_THAT(ErrorOf("tasks: {damping: 0}\n"), HasSubstr("c.yaml: tasks: damping must be > 0, got 0"));
+  EXPECT_THAT(ErrorOf("tasks: {swing_fast_to: 0.4}\n"), HasSubstr("c.yaml: tasks: swing_fast_to must be finite and > swing_fast_from (0.5 m/s), got 0.4"));
+  EXPECT_THAT(ErrorOf("tasks: {kd_swing_fast: [100, -1, 100]}\n"), HasSubstr("c.yaml: tasks: kd_swing_fast must be finite and >= 0 (1/s), got -1 (entry 1)"));
   EXPECT_THAT(ErrorOf("torque_qp: {w_eps: -1}\n"), HasSubstr("c.yaml: torque_qp: w_eps must be > 0, got -1"));
   EXPECT_THAT(ErrorOf("torque_qp: {w2: 0}\n"), HasSubstr("c.yaml: torque_qp: w2 must be > 0, got 0 (entry 0)"));
   EXPECT_THAT(ErrorOf("joint_feedback: {kd_swing: -0.5}\n"), HasSubstr("c.yaml: joint_feedback: kd_swing must be >= 0"));
