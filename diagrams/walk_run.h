@@ -40,9 +40,9 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
 // The forward speeds (m/s) that walk 20 s from a standing start under a step command, with the
 // controller's command rate limit (CommandRateLimiter: 0.3 m/s^2, 0.3 m/s at once) and the swing
 // gains scheduled on the commanded speed (TaskGains::kp_swing_fast, whole_body_planner.h).
-// Measured: every 0.1 m/s from -1.2 to 1.0 walks; 1.1 falls at 4.0 s and 1.2 at 3.8 s; without
-// the swing schedule 0.9 fell at 3.7 s (the swing lagged and touched down short). Every command's
-// --speed and --speed-profile accept this range only.
+// Measured: every 0.1 m/s from -1.0 to 1.0 walks on Simbody (and 1.0, -1.0 on MuJoCo); 1.1 and
+// 1.2 fell (README `run walk`); without the swing schedule 0.9 fell at 3.7 s (the swing lagged
+// and touched down short). Every command's --speed and --speed-profile accept this range only.
 constexpr double kMinWalkSpeed = -1.0, kMaxWalkSpeed = 1.0;
 
 // The yaw rates (rad/s) `--yaw-rate` accepts (measured: 3 rad/s either way walks 20 s at 0 and
