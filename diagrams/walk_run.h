@@ -40,10 +40,10 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
 // The forward speeds (m/s) that walk 20 s from a standing start under a step command, with the
 // controller's command rate limit (CommandRateLimiter: 0.3 m/s^2, 0.3 m/s at once) and the swing
 // gains scheduled on the commanded speed (TaskGains::kp_swing_fast, whole_body_planner.h).
-// Measured: every 0.1 m/s from -1.0 to 1.0 walks on Simbody (and 1.0, -1.0 on MuJoCo); 1.1 and
-// 1.2 fell (README `run walk`); without the swing schedule 0.9 fell at 3.7 s (the swing lagged
+// Measured: every 0.1 m/s from -1.2 to 1.2 walks on Simbody, -1.2 to 1.1 on MuJoCo (1.2 fell at
+// 4.5 s there; README `run walk`); without the swing schedule 0.9 fell at 3.7 s (the swing lagged
 // and touched down short). Every command's --speed and --speed-profile accept this range only.
-constexpr double kMinWalkSpeed = -1.0, kMaxWalkSpeed = 1.0;
+constexpr double kMinWalkSpeed = -1.1, kMaxWalkSpeed = 1.1;
 
 // The yaw rates (rad/s) `--yaw-rate` accepts (measured: 3 rad/s either way walks 20 s at 0 and
 // +-0.1 m/s, mean rate within 0.2 % of the command; larger rates were not tried).

@@ -60,8 +60,8 @@ tasks:                     # eqs. 24-28 and KinWBC (systems/controllers/whole_bo
   kp_swing: [900, 900, 900]
   kd_swing: [60, 60, 60]
   damping: 0.001           # lambda of the damped inverses
-  kp_swing_fast: [4000, 4000, 4000]   # 1/s^2, swing gains at and above swing_fast_to (whole_body_planner.h)
-  kd_swing_fast: [126, 126, 126]      # 1/s, critically damped (2 sqrt(kp))
+  kp_swing_fast: [6000, 6000, 6000]   # 1/s^2, swing gains at and above swing_fast_to (whole_body_planner.h)
+  kd_swing_fast: [155, 155, 155]      # 1/s, critically damped (2 sqrt(kp))
   swing_fast_from: 0.5     # m/s of commanded |v_xy|: at or below it kp_swing, kd_swing exactly
   swing_fast_to: 1.0       # m/s: from here on the fast gains (blended linearly between)
 

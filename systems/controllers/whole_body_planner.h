@@ -16,8 +16,10 @@
 //      3.5 cm short of its target; landing short speeds the walk up (0.95 m/s at 0.8 commanded),
 //      which lengthens the next step: at 0.9 m/s the shortfall grew to 7.8 cm and the walk fell at
 //      3.7 s. With 2500 (50 rad/s, critically damped by 100) every 0.1 m/s to 1.0 walked 20 s on
-//      Simbody but 1.0 fell on MuJoCo at 4.5 s; with the default 4000 (63 rad/s, 126) both engines
-//      walk 1.0 and -1.0 (README `run walk`; max_torque_ratio 0.32-0.33 of the 40 N m limit).
+//      Simbody but 1.0 fell on MuJoCo at 4.5 s; with 4000 (63 rad/s, 126) both engines walked 1.0
+//      and 1.1 walked on Simbody, 1.2 fell; with the default 6000 (77 rad/s, 155, still well below
+//      the 500 Hz rate: omega T = 0.15) both engines walk -1.2 to 1.1 and Simbody 1.2 (README
+//      `run walk`; max_torque_ratio <= 0.46 of the 40 N m limit).
 // Recursion (eqs. 27-28, dynamically consistent inverses J^{M+} = M^-1 J' (J M^-1 J')^-1):
 //   q_ddot_1 = J_1^{M+} (x_ddot_1^d - J_1_dot v),  N_1 = I - J_1^{M+} J_1
 //   J_{i|pre} = J_i N_{i-1};  q_ddot_i = q_ddot_{i-1} + J_{i|pre}^{M+} (x_ddot_i^d - J_i_dot v - J_i q_ddot_{i-1})
@@ -45,7 +47,7 @@ struct TaskGains {
   double damping = 1e-3;  // lambda of the damped inverses
   // The swing gains at and above fast_to (m/s of commanded horizontal speed), blended in from
   // fast_from (see the header). fast_from >= 0, fast_to > fast_from.
-  Eigen::Vector3d kp_swing_fast{4000.0, 4000.0, 4000.0}, kd_swing_fast{126.0, 126.0, 126.0};  // 1/s^2, 1/s
+  Eigen::Vector3d kp_swing_fast{6000.0, 6000.0, 6000.0}, kd_swing_fast{155.0, 155.0, 155.0};  // 1/s^2, 1/s
   double swing_fast_from = 0.5, swing_fast_to = 1.0;  // m/s
 };
 

@@ -1,4 +1,4 @@
-// Closed-loop speed range (issue 13): the ends of the range `--speed` accepts (-1.0 and 1.0 m/s)
+// Closed-loop speed range (issue 13): the ends of the range `--speed` accepts (-1.1 and 1.1 m/s)
 // walk 20 s from a standing start, and speed profiles with accelerations forward and backward,
 // up to the top speed and down through 0 to the bottom one, are tracked.
 #include <gtest/gtest.h>
@@ -55,10 +55,10 @@ TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
   EXPECT_EQ(r.summary.qp_failures, 0);
 }
 
-// Up to the top speed and back through 0: 0 -> 1.0 m/s over 3 s (limited to 0.3 m/s^2: 1.0 at
-// ~3.3 s), held to 8 s, then down to -0.5 m/s by 12 s (the limited command gets there at ~13 s).
+// Up to the top speed and back through 0: 0 -> 1.1 m/s over 3 s (limited to 0.3 m/s^2: 1.1 at
+// ~3.7 s), held to 8 s, then down to -0.5 m/s by 12 s (the limited command gets there at ~13.3 s).
 TEST(SpeedProfile, ReachesTheTopSpeedAndReversesToBackward) {
-  const WalkResult r = WalkProfile("0:0,3:1.0,8:1.0,12:-0.5,20:-0.5");
+  const WalkResult r = WalkProfile("0:0,3:1.1,8:1.1,12:-0.5,20:-0.5");
   if (r.summary.fell) return;
   EXPECT_NEAR(MeanVx(r, 5.5, 8.0), kMaxWalkSpeed, 0.07);
   EXPECT_NEAR(MeanVx(r, 14.0, 19.9), -0.5, 0.07);
@@ -67,13 +67,13 @@ TEST(SpeedProfile, ReachesTheTopSpeedAndReversesToBackward) {
 }
 
 // Steeper than the controller's limit (0.3 m/s^2): 0 -> max in 1 s, held, max -> min in 2 s.
-// The limited command reaches 1.0 at ~2.6 s and -1.0 at ~15.7 s, so each hold is judged after
+// The limited command reaches 1.1 at ~3.7 s and -1.1 at ~16.3 s, so each hold is judged after
 // the limited command has reached it and the walk has settled.
 TEST(SpeedProfile, FasterThanTheLimitWalksFromMaxToMin) {
-  const WalkResult r = WalkProfile("0:0,1:1.0,9:1.0,11:-1.0,20:-1.0");
+  const WalkResult r = WalkProfile("0:0,1:1.1,9:1.1,11:-1.1,20:-1.1");
   if (r.summary.fell) return;
   EXPECT_NEAR(MeanVx(r, 6.5, 9.0), kMaxWalkSpeed, 0.08);
-  EXPECT_NEAR(MeanVx(r, 17.0, 19.9), kMinWalkSpeed, 0.08);
+  EXPECT_NEAR(MeanVx(r, 17.5, 19.9), kMinWalkSpeed, 0.08);
   EXPECT_LE(r.summary.max_abs_pitch, 0.2);
   EXPECT_EQ(r.summary.qp_failures, 0);
 }
