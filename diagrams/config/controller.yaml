@@ -37,6 +37,7 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   k_ext: 1.0               # (-), targets shifted by k_ext f_ext z0 / (m g) (the estimated W_ext)
   ext_tau: 0.4             # s, tau_s: the low pass whose overlap with f_ext is the sustained part (0: all sustained)
   ext_transient: 0.05      # s, tau_t: expected decay of the rest, a push (0: ignored); foot_placement.h
+  ext_shift_max: 0.01      # m, largest equilibrium shift of that push (what the swing can still follow)
   k_y: 0.30                # s, lateral gain on the predicted velocity error (deadbeat ~ coth(w T_sw)/w)
 
 trunk:                     # eqs. 19-23 (systems/controllers/trunk_planner.h)

@@ -30,7 +30,7 @@ void ReadParams(const Params& p, FootPlacementConfig* c) {
                       {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width},
                       {"max_step", &c->max_step}, {"freeze_after", &c->freeze_after}, {"foot_radius", &c->foot_radius},
                       {"touchdown_z", &c->touchdown_z}, {"k_y", &c->k_y}, {"k_ext", &c->k_ext}, {"ext_tau", &c->ext_tau},
-                      {"ext_transient", &c->ext_transient}}) {
+                      {"ext_transient", &c->ext_transient}, {"ext_shift_max", &c->ext_shift_max}}) {
     Num(p, k, v);
   }
   c->lip_prediction = p.GetBool("lip_prediction", c->lip_prediction);

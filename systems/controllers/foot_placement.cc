@@ -20,6 +20,10 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
     throw InputError("foot placement: ext_transient must be in [0, 1] s (the expected decay time of a push), got " +
                      std::to_string(c.ext_transient));
   }
+  if (!(c.ext_shift_max >= 0.0 && c.ext_shift_max <= 1.0)) {
+    throw InputError("foot placement: ext_shift_max must be in [0, 1] m (the transient's largest equilibrium shift), got " +
+                     std::to_string(c.ext_shift_max));
+  }
   if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
@@ -65,12 +69,16 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
     if (g.swing_progress[i] > config_.freeze_after && !mem.was_stance[i]) continue;  // held
     const double t_rem = (1.0 - g.swing_progress[i]) * g.swing_duration;
     // The transient's push over the rest of the swing (double integrator, like c_td) and the
-    // equilibrium shift of the force expected over the next stance (DCM-weighted).
+    // equilibrium shift of the force expected over the next stance (DCM-weighted), the
+    // transient's share of it saturated at ext_shift_max (what the swing can still follow).
     const Eigen::Vector2d dbl = TransientResponse(tau_t, 0.0, t_rem);
     const Eigen::Vector2d c_td = c.head<2>() + cd.head<2>() * t_rem + f_t * (dbl(0) / mass);
     const Eigen::Vector2d v = cd.head<2>() + f_t * (dbl(1) / mass);
     const double decay = tau_t > 0.0 ? std::exp(-t_rem / tau_t) * omega0 * tau_t / (1.0 + omega0 * tau_t) : 0.0;
-    const Eigen::Vector2d shift = (f_s + decay * f_t) / (mass * omega0 * omega0);
+    Eigen::Vector2d shift_t = decay * f_t / (mass * omega0 * omega0);
+    const double n_t = shift_t.norm();
+    if (n_t > config_.ext_shift_max) shift_t *= config_.ext_shift_max / n_t;
+    const Eigen::Vector2d shift = f_s / (mass * omega0 * omega0) + shift_t;
     const Eigen::Vector2d step = v * (0.5 * g.stance_duration) + config_.k_v * (v - vd.head<2>()) + config_.k_i * mem.integral;
     // Heading-frame clamps: forward/back length, lateral offset outward of the CoM.
     const double fwd = std::clamp(step.dot(heading), -config_.max_step, config_.max_step);

@@ -41,7 +41,7 @@
 // c_dot (which the velocity terms above answer), and shifting the target by its full equilibrium
 // offset counts it twice and throws the foot (measured: with a low-lag estimate the robot fell
 // from 40 N forward and 50 N lateral pushes the proposed estimator's lagged quarter-size estimate
-// survives). So the force is split and its future predicted:
+// survives). So the force is split and its future over the swing predicted:
 //   f_lp = f low-passed over ext_tau (tau_s, first order)
 //   f_s  = the part that has persisted: the smaller of f and f_lp when they have the same sign,
 //          else 0 (per axis); a force that is gone is gone at once, one held for >> tau_s is all f_s
@@ -56,21 +56,43 @@
 // (ii) every target moves by the equilibrium of the force expected over the next stance,
 // weighted as the divergent component of motion xi = x + x_dot/omega0 (xi_dot = omega0 (xi - p -
 // u(t))) weighs a future equilibrium u: p = xi - omega0 int_0^inf e^{-omega0 s} u(t_td + s) ds, so
-//   shift = (f_s + f_t e^{-t_rem/tau_t} omega0 tau_t / (1 + omega0 tau_t)) / (m omega0^2).
-// A sustained force gives the full f z0 / (m g) as before; a push moves the foot by the push it
-// is still expected to deliver. ext_tau = 0 takes all of f as sustained (the earlier rule: the
-// full shift at once); ext_transient = 0 ignores f_t (ext_tau alone: the shift of the low-passed
-// force). Defaults: tau_s one gait cycle (a force that lasts a cycle is a load, not a push; the
-// 0.4 s low pass alone, before the split, took the cart's rope at 0.1 m/s with the proposed
-// estimator's compensation from slack 77 % of the time to 2 %: the intermittent pull no longer
-// fed a slack-taut cycle), tau_t 0.05 s, what is left on average of a 0.1 s push seen at a random
-// moment. Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward
-// and lateral, four push times over the gait cycle, compensation on, 80 pushes): the low-lag
-// estimate recovers from 72 (37 with the full instantaneous shift), the proposed one from 64
-// (52); where both recover the low-lag one is 0.28 s sooner on average, at most 0.19 s later.
+//   shift = f_s / (m omega0^2) + sat(f_t e^{-t_rem/tau_t} omega0 tau_t / (1 + omega0 tau_t) / (m omega0^2))
+// with sat() clipping the transient's term to the norm ext_shift_max (1 cm). That term grows as
+// t_rem -> 0, up to 0.2 f_t / (m omega0^2): 6 cm for a 70 N push, added in the last 50 ms of the
+// swing. A target that jumps by D that late moves the swing reference by about D, and the swing
+// task (critically damped, kp 900 1/s^2, kd 60 1/s: omega_n = 30 1/s) answers a step D with up to
+// D omega_n / e of extra foot speed: 0.11 m/s for 1 cm, 0.66 m/s for 6 cm. Measured without the
+// clip, with the low-lag estimate (log.csv of the 70 N pushes it fell from while the proposed
+// estimator's recovered): the swing foot landed early at 3.5-4.6 m/s horizontally (2.1-2.6 m/s
+// with the proposed estimate, whose f_t is a quarter of the size), bounced or slid (|F_xy| / F_z
+// at the ground's 0.8, a stance foot at 1-2 m/s under 10-20 N of F_z), and the estimate of those
+// impacts (up to 370 N) fed the shift again. The in-swing terms (i) vanish as t_rem -> 0 instead
+// (Y, Y_dot -> 0 while c_dot takes the push over) and are not clipped. The clip leaves the cart's
+// pull alone (its gait-periodic part above f_lp, 1-2 N, shifts by 2 mm at most; the drag walks of
+// tests/diagrams/compensation_comparison_test.cc give the same figures with and without it).
+// ext_tau = 0 takes all of f as sustained (the full shift at once); ext_transient = 0 ignores f_t
+// (the shift of the persisting part alone). Defaults: tau_s one gait cycle (a force that lasts a
+// cycle is a load, not a push; the 0.4 s low pass alone, before the split, took the cart's rope
+// at 0.1 m/s with the proposed estimator's compensation from slack 77 % of the time to 2 %: the
+// intermittent pull no longer fed a slack-taut cycle), tau_t 0.05 s, what is left on average of a
+// 0.1 s push seen at a random moment.
+// Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward and
+// lateral, four push times over the gait cycle, compensation on, 80 pushes;
+// diagrams/sweeps/push_grid.yaml): the low-lag estimate recovers from 77, the proposed one from
+// 64 (72 and 64 unclipped, the proposed cells all the same; 37 and 52 with the full instantaneous
+// shift); the low-lag one falls from two pushes the proposed one recovers from (lateral 70 N,
+// one as the swing leg on the pushed side lifts off: it lands 0.35 m out at 4.6 m/s, early, and
+// bounces); where both recover the low-lag one is 0.26 s sooner on average.
 // Tried: ext_tau 0.4 s with f_s = f_lp itself (no overlap rule): after a push f_lp lingers and
 // f_t = -f_lp predicts a push back that never comes; forward recoveries took 1.2-1.4 s instead
-// of 0.6; ext_transient 0.1 s instead of 0.05 s: within 6 ms on the worst cases.
+// of 0.6. On the grid (low-lag estimate; in brackets its falls among the proposed estimator's
+// recoveries): unclipped 72 of 80 (6); no transient shift at all (a clip of 0) 78 (1), the
+// proposed one's 64 became 67, but the cart drag under the proposed estimator's compensation
+// then spread 2.4 times as much over the seeds (pitch RMS 0.856-0.879 deg) and broke
+// tests/diagrams/compensation_comparison_test.cc's significance check; ext_transient = 0 (no
+// transient terms; with f_lp = f before the gait starts as well) 78 (0) with the proposed one's at
+// 61; a rate limit of 0.5, 1, 2 m/s on the force's part of the target, unclipped: 1, 1, 5 of the
+// six still fell.
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
@@ -106,6 +128,7 @@ struct FootPlacementConfig {
   double k_y = 0.30;            // s, lateral gain on (c_dot_y,td - v*) with lip_prediction (deadbeat ~ coth(w T_ss)/w)
   double ext_tau = 0.4;         // s, tau_s: the low pass whose overlap with f_ext is the sustained part f_s (0: all of f_ext)
   double ext_transient = 0.05;  // s, tau_t: expected decay time of the transient part f_t (0: f_t ignored)
+  double ext_shift_max = 0.01;  // m, largest equilibrium shift of the transient part (0: none)
 };
 
 class FootPlacement final : public System {

@@ -404,6 +404,11 @@ TEST(FootPlacement, BadParametersThrow) {
   EXPECT_THROW(make(c), InputError);
   c.ext_transient = std::nan("");
   EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.ext_shift_max = -0.01;
+  EXPECT_THROW(make(c), InputError);
+  c.ext_shift_max = std::nan("");
+  EXPECT_THROW(make(c), InputError);
   EXPECT_NO_THROW(make(FootPlacementConfig{}));
 }
 
@@ -457,6 +462,47 @@ TEST(FootPlacement, TransientResponseSolvesTheForcedPendulum) {
   EXPECT_NEAR(FootPlacement::TransientResponse(0.05, 0.0, 2.0)(1), 0.05, 1e-12);
   EXPECT_EQ(FootPlacement::TransientResponse(0.0, 5.0, 0.1), Vector2d::Zero());
   EXPECT_EQ(FootPlacement::TransientResponse(0.05, 5.0, 0.0), Vector2d::Zero());
+}
+
+// The transient part moves the target by its push over the rest of the swing and by its
+// equilibrium shift, DCM-weighted and clipped to ext_shift_max: with ext_tau = 10 s a force just
+// on is almost all transient, and on the forward rule the target moves by f_t Y / m + f_t Y_dot / m
+// (T_st / 2 + k_v) + f_s / (m omega0^2) + sat(omega0 int_0^inf e^{-omega0 s} f_t e^{-(t_rem + s) /
+// tau_t} ds / (m omega0^2)), (Y, Y_dot) and the integral evaluated here numerically. Early in the
+// swing the shift is below the clip; later (and at its end, t_rem -> 0) it is the clip, along f_t.
+TEST(FootPlacement, ATransientMovesTheTargetByItsPushOverTheSwingAndAClippedShift) {
+  FootPlacementConfig c = ConstantVelocity();
+  c.ext_tau = 10.0;
+  c.freeze_after = 1.0;
+  const Vector2d f(30.0, -20.0);
+  for (const double progress : {0.3, 0.7, 0.9999}) {
+    Harness base(c), h(c);
+    for (Harness* x : {&base, &h}) {
+      x->state = Translating(Vector3d(0.1, 0.05, 0.0));
+      x->Swing(kLeft, progress, true);
+    }
+    base.Step();
+    h.Step();  // the lift-off tick, no force yet
+    h.wrench.head<2>() = f;
+    const Vector2d moved = (h.Step().touchdown[kLeft] - base.Step().touchdown[kLeft]).head<2>();
+    const double m = h.model.total_mass(), z = h.model.com_position().z(), w0 = std::sqrt(9.81 / z);
+    const double t_rem = (1.0 - progress) * 0.18, T_st = 0.22, tau = c.ext_transient;
+    const Vector2d f_s = f * (kPeriod / (c.ext_tau + kPeriod));  // the low pass after its first sample
+    const Vector2d f_t = f - f_s;
+    const Vector2d y = Rk4Forced(tau, 0.0, t_rem);
+    double weight = 0.0;  // omega0 int_0^inf e^{-omega0 s} e^{-(t_rem + s) / tau} ds, midpoint rule to 2 s
+    const int n = 200000;
+    for (int k = 0; k < n; ++k) {
+      const double s = (k + 0.5) * 2.0 / n;
+      weight += w0 * std::exp(-w0 * s - (t_rem + s) / tau) * 2.0 / n;
+    }
+    Vector2d shift_t = weight * f_t * z / (m * 9.81);
+    const bool clipped = shift_t.norm() > c.ext_shift_max;
+    if (clipped) shift_t *= c.ext_shift_max / shift_t.norm();
+    const Vector2d expected = f_t * (y(0) + y(1) * (T_st / 2 + c.k_v)) / m + f_s * z / (m * 9.81) + shift_t;
+    EXPECT_LT((moved - expected).norm(), 1e-6) << "progress " << progress;
+    EXPECT_EQ(clipped, progress > 0.5) << "progress " << progress;  // 2.6 mm at 0.3, 1.1 cm at 0.7
+  }
 }
 
 // The persisting part of a force: what the force and its low pass share.

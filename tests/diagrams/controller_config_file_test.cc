@@ -57,6 +57,7 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   EXPECT_EQ(a.k_ext, b.k_ext);
   EXPECT_EQ(a.ext_tau, b.ext_tau);
   EXPECT_EQ(a.ext_transient, b.ext_transient);
+  EXPECT_EQ(a.ext_shift_max, b.ext_shift_max);
   EXPECT_EQ(loaded.trunk.com_height, defaults.trunk.com_height);
   EXPECT_EQ(loaded.trunk.kp_com, defaults.trunk.kp_com);
   EXPECT_EQ(loaded.trunk.kd_com, defaults.trunk.kd_com);

@@ -176,15 +176,17 @@ TEST(LowLagEstimation, ThePapersGyroNoise) {
 // tracking error RMS about the start), and 0.1 s pushes (the recovery time of push_recovery.h).
 // With the default foot_placement (k_ext = 1, ext_tau 0.4 s, ext_transient 0.05 s) the feet move
 // by the equilibrium shift f z0 / (m g) of the force's persisting part only, and by the push the
-// transient is still expected to deliver (foot_placement.h). Before that split (the full shift
-// of the instantaneous estimate) the low-lag one fell from 40 N forward and 50 N lateral pushes
-// the proposed one recovers from. Measured over the README's grid (+-30 ... 70 N, forward and
-// lateral, pushes at 5.0, 5.1, 5.2, 5.3 s: a quarter of the gait cycle apart): where both
-// recover, the low-lag one is at most 0.19 s later (mean 0.28 s sooner); the recovery time moves
-// in steps as a push needs one more step to absorb, and the proposed estimator's own recovery
-// spreads by up to 0.3 s over the four push times of one push, so the slack is one step (half
-// the 0.4 s gait cycle, 0.2 s). With the paper's trunk-only compensation (k_ext = 0) both recover
-// from 75 N forward and 65 N lateral.
+// transient is still expected to deliver, its equilibrium shift clipped to 1 cm (foot_placement.h). Before that split
+// (the full shift of the instantaneous estimate) the low-lag one fell from 40 N forward and 50 N
+// lateral pushes the proposed one recovers from; with the transient's equilibrium shift unclipped
+// (the rule before this one) from six 70 N pushes (three of them are the last cases below). Measured over the README's
+// grid (+-30 ... 70 N, forward and lateral, pushes at 5.0, 5.1, 5.2, 5.3 s: a quarter of the gait
+// cycle apart): where both recover, the low-lag one is 0.26 s sooner on average (70 N forward
+// at 5.2 s: 0.47 s later, two steps);
+// the recovery time moves in steps as a push needs one more step to absorb, and the proposed
+// estimator's own recovery spreads by up to 0.3 s over the four push times of one push, so the
+// slack is one step (half the 0.4 s gait cycle, 0.2 s). With the paper's trunk-only compensation
+// (k_ext = 0) both recover from 75 N forward and 65 N lateral.
 WalkResult Compensated(const std::string& estimator, double duration, const std::string& disturbance, double k_ext = 1.0) {
   WalkOptions o = Walk(duration, {disturbance});
   o.compensation = true;
@@ -233,16 +235,20 @@ TEST_P(CompensatedPush, IsRecoveredAsSoon) {
 
 // k_ext = 0: within 25 ms of the proposed estimator's (a sixteenth of the 0.4 s gait cycle;
 // measured 10 ms later forward, 2 ms later sideways). k_ext = 1, 30 N at 5 s: no later (measured
-// 0.58 s against 1.24 s forward, 0.37 against 0.51 s lateral); 40-60 N, both signs, at three push
+// 0.59 s against 1.24 s forward, 0.39 against 0.51 s lateral); 40-60 N, both signs, at three push
 // times (the low-lag one fell from 40 N forward and 50 N lateral before the split): within one
-// step (0.2 s, above) of it.
+// step (0.2 s, above) of it; 70 N backward and lateral at 5 s and to the right at 5.2 s: the
+// low-lag one fell from them before the transient's equilibrium shift was clipped (measured 1.19
+// against 1.38 s, 0.76 against 1.42 s, 0.75 against 1.50 s).
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
                          ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
                                            PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0},
                                            PushCase{'x', "40", 1.0, 0.2}, PushCase{'x', "-40", 1.0, 0.2, "5.1"},
                                            PushCase{'x', "50", 1.0, 0.2, "5.1"}, PushCase{'x', "-50", 1.0, 0.2, "5.2"},
                                            PushCase{'y', "50", 1.0, 0.2}, PushCase{'y', "60", 1.0, 0.2},
-                                           PushCase{'y', "-40", 1.0, 0.2, "5.1"}, PushCase{'y', "-50", 1.0, 0.2, "5.2"}));
+                                           PushCase{'y', "-40", 1.0, 0.2, "5.1"}, PushCase{'y', "-50", 1.0, 0.2, "5.2"},
+                                           PushCase{'x', "-70", 1.0, 0.2}, PushCase{'y', "70", 1.0, 0.2},
+                                           PushCase{'y', "-70", 1.0, 0.2, "5.2"}));
 
 }  // namespace
 }  // namespace braver
