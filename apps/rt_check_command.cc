@@ -20,7 +20,7 @@ class BusyWork final : public System {
  public:
   BusyWork(std::string name, double period_s, double work_us) : System(std::move(name)), work_us_(work_us) {
     DeclarePeriod(period_s);
-    DeclareState<double>("spins", 0.0);
+    DeclareUpdate();
   }
   std::string kind() const override { return "BusyWork"; }
   void Update(Context&) const override {

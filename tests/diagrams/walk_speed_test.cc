@@ -55,28 +55,37 @@ TEST(SpeedProfile, AcceleratesForwardAndBackwardAndTracksEachHold) {
   EXPECT_EQ(r.summary.qp_failures, 0);
 }
 
-// Up to the top speed and back through 0: 0 -> 1.1 m/s over 3 s (limited to 0.3 m/s^2: 1.1 at
-// ~3.7 s), held to 8 s, then down to -0.5 m/s by 12 s (the limited command gets there at ~13.3 s).
-TEST(SpeedProfile, ReachesTheTopSpeedAndReversesToBackward) {
-  const WalkResult r = WalkProfile("0:0,3:1.1,8:1.1,12:-0.5,20:-0.5");
+// A profile between the ends of the range and the two holds it is judged on (m/s, s).
+struct TwoHolds {
+  const char* profile;
+  double t0_a, t1_a, v_a;
+  double t0_b, t1_b, v_b;
+  double tol;  // m/s
+};
+
+class TopSpeedProfile : public ::testing::TestWithParam<TwoHolds> {};
+
+TEST_P(TopSpeedProfile, TracksBothHolds) {
+  const TwoHolds& c = GetParam();
+  const WalkResult r = WalkProfile(c.profile);
   if (r.summary.fell) return;
-  EXPECT_NEAR(MeanVx(r, 5.5, 8.0), kMaxWalkSpeed, 0.07);
-  EXPECT_NEAR(MeanVx(r, 14.0, 19.9), -0.5, 0.07);
+  EXPECT_NEAR(MeanVx(r, c.t0_a, c.t1_a), c.v_a, c.tol);
+  EXPECT_NEAR(MeanVx(r, c.t0_b, c.t1_b), c.v_b, c.tol);
   EXPECT_LE(r.summary.max_abs_pitch, 0.2);
   EXPECT_EQ(r.summary.qp_failures, 0);
 }
 
-// Steeper than the controller's limit (0.3 m/s^2): 0 -> max in 1 s, held, max -> min in 2 s.
-// The limited command reaches 1.1 at ~3.7 s and -1.1 at ~16.3 s, so each hold is judged after
-// the limited command has reached it and the walk has settled.
-TEST(SpeedProfile, FasterThanTheLimitWalksFromMaxToMin) {
-  const WalkResult r = WalkProfile("0:0,1:1.1,9:1.1,11:-1.1,20:-1.1");
-  if (r.summary.fell) return;
-  EXPECT_NEAR(MeanVx(r, 6.5, 9.0), kMaxWalkSpeed, 0.08);
-  EXPECT_NEAR(MeanVx(r, 17.5, 19.9), kMinWalkSpeed, 0.08);
-  EXPECT_LE(r.summary.max_abs_pitch, 0.2);
-  EXPECT_EQ(r.summary.qp_failures, 0);
-}
+INSTANTIATE_TEST_SUITE_P(
+    Range, TopSpeedProfile,
+    ::testing::Values(
+        // Up to the top speed and back through 0: 0 -> 1.1 m/s over 3 s (limited to 0.3 m/s^2:
+        // 1.1 at ~3.7 s), held to 8 s, then down to -0.5 m/s by 12 s (the limited command gets
+        // there at ~13.3 s).
+        TwoHolds{"0:0,3:1.1,8:1.1,12:-0.5,20:-0.5", 5.5, 8.0, kMaxWalkSpeed, 14.0, 19.9, -0.5, 0.07},
+        // Steeper than the controller's limit (0.3 m/s^2): 0 -> max in 1 s, held, max -> min in
+        // 2 s. The limited command reaches 1.1 at ~3.7 s and -1.1 at ~16.3 s, so each hold is
+        // judged after the limited command has reached it and the walk has settled.
+        TwoHolds{"0:0,1:1.1,9:1.1,11:-1.1,20:-1.1", 6.5, 9.0, kMaxWalkSpeed, 17.5, 19.9, kMinWalkSpeed, 0.08}));
 
 }  // namespace
 }  // namespace braver
