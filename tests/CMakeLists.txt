@@ -1,18 +1,76 @@
 # One GoogleTest executable per test file: tests/<folder>/<name>_test.cc -> <folder>_<name>_test,
 # linked against that folder's library. New test files are picked up on the next build.
+#
+# BRAVER_TEST_FOLDER_PROGRAMS=ON (the sanitizer tree, scripts/sanitize-tree): one program per
+# folder, <folder>_tests, holds the folder's test files, and each file is still its own ctest
+# test, <folder>_<name>_test, running only that file's suites (--gtest_filter). It saves a link
+# per file (a sanitized link costs 3-5 s). A file that replaces operator new/delete or counts
+# allocations (tests/allocation_counter.h) stays a program of its own.
+option(BRAVER_TEST_FOLDER_PROGRAMS "One test program per tests/ folder, each file still its own ctest test" OFF)
+# braver_test_program(OUT TEST): the program target that runs ctest test TEST.
+function(braver_test_program out test)
+  get_property(_t GLOBAL PROPERTY braver_test_program_${test})
+  if(NOT _t)
+    message(FATAL_ERROR "tests/CMakeLists.txt: no test named ${test}")
+  endif()
+  set(${out} ${_t} PARENT_SCOPE)
+endfunction()
+# BRAVER_TEST_CXX_FLAGS: extra flags for the test programs' own sources (and their precompiled
+# header), e.g. -O0 in the sanitizer tree, where the libraries stay at -O1 and a test file costs
+# half the compile at -O0 (tests/diagrams/walk_loop_test.cc: 10.7 -> 5.5 CPU-s).
+set(BRAVER_TEST_CXX_FLAGS "" CACHE STRING "Extra compile flags of the test programs' own sources")
+separate_arguments(_braver_test_cxx_flags UNIX_COMMAND "${BRAVER_TEST_CXX_FLAGS}")
+function(braver_test_executable exe)
+  add_executable(${exe} ${ARGN})
+  target_compile_options(${exe} PRIVATE ${_braver_test_cxx_flags})
+  if(BRAVER_TEST_PCH)
+    target_precompile_headers(${exe} REUSE_FROM braver_test_pch)
+  endif()
+endfunction()
 function(braver_add_tests folder)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  set(_merged)
   foreach(src ${_srcs})
     get_filename_component(stem ${src} NAME_WE)
     set(exe ${folder}_${stem})
-    add_executable(${exe} ${src})
-    target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
-    if(BRAVER_TEST_PCH)
-      target_precompile_headers(${exe} REUSE_FROM braver_test_pch)
+    file(READ ${src} _text)
+    if(BRAVER_TEST_FOLDER_PROGRAMS AND NOT _text MATCHES "operator (new|delete)|allocation_counter\\.h")
+      # The file's test suites: TEST(S, ...), TEST_F(S, ...), TEST_P(S, ...) (instantiated as
+      # Prefix/S.Name/i), TYPED_TEST(S, ...) (S/i.Name).
+      string(REGEX MATCHALL "(^|\n)[ \t]*(TYPED_)?TEST(_F|_P)?\\([ \t\n]*[A-Za-z0-9_]+" _decls "${_text}")
+      set(_suites)
+      foreach(d ${_decls})
+        string(REGEX REPLACE ".*\\([ \t\n]*" "" _s "${d}")
+        list(APPEND _suites ${_s})
+      endforeach()
+      list(REMOVE_DUPLICATES _suites)
+      if(NOT _suites)
+        message(FATAL_ERROR "tests/CMakeLists.txt: found no TEST/TEST_F/TEST_P in ${src}")
+      endif()
+      set(_filter)
+      foreach(_s ${_suites})
+        list(APPEND _filter "${_s}.*" "*/${_s}.*" "${_s}/*")
+      endforeach()
+      list(JOIN _filter ":" _filter)
+      list(APPEND _merged ${src})
+      add_test(NAME ${exe} COMMAND $<TARGET_FILE:${folder}_tests> --gtest_filter=${_filter})
+      # A filter that matched nothing would pass silently.
+      set_tests_properties(${exe} PROPERTIES FAIL_REGULAR_EXPRESSION "PASSED  \\] 0 tests")
+      set_property(GLOBAL PROPERTY braver_test_program_${exe} ${folder}_tests)
+    else()
+      braver_test_executable(${exe} ${src})
+      target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+      add_test(NAME ${exe} COMMAND ${exe})
+      set_property(GLOBAL PROPERTY braver_test_program_${exe} ${exe})
     endif()
-    add_test(NAME ${exe} COMMAND ${exe})
     set_tests_properties(${exe} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 600)
   endforeach()
+  if(_merged)
+    braver_test_executable(${folder}_tests ${_merged})
+    # The files keep their own file-local helpers (often of the same names): no unity build.
+    set_target_properties(${folder}_tests PROPERTIES UNITY_BUILD OFF)
+    target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  endif()
 endfunction()
 
 if(BRAVER_TEST_PCH)
@@ -20,6 +78,7 @@ if(BRAVER_TEST_PCH)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc "// the precompiled header's own object\n")
   add_library(braver_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cc)
   target_link_libraries(braver_test_pch PRIVATE Eigen3::Eigen GTest::gtest GTest::gmock)
+  target_compile_options(braver_test_pch PRIVATE ${_braver_test_cxx_flags})
   target_precompile_headers(braver_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sanitize/test_pch.h)
 endif()
 braver_add_tests(framework braver_framework)
@@ -33,15 +92,17 @@ braver_add_tests(diagrams braver_diagrams)
 braver_add_tests(apps braver_app_lib)
 braver_add_tests(sweeps braver_sweeps)
 # The sweep tests run the braver executable; the Slurm one starts daemons (a timeout stops it).
-add_dependencies(apps_sweep_command_test braver)
-add_dependencies(apps_sweep_slurm_test braver)
-add_dependencies(apps_push_map_command_test braver)
+foreach(t apps_sweep_command_test apps_sweep_slurm_test apps_push_map_command_test)
+  braver_test_program(_program ${t})
+  add_dependencies(${_program} braver)
+endforeach()
 set_tests_properties(apps_sweep_slurm_test PROPERTIES TIMEOUT 180)
 set_tests_properties(apps_sweep_command_test PROPERTIES TIMEOUT 300)
 # The replay page's browser tests decode Chromium's screenshots with libpng; each starts Chromium
 # 2-7 times (~10 s each; 160 s for the replay page test on a loaded 2-core machine).
 find_package(PNG REQUIRED)
-target_link_libraries(apps_replay_page_test PRIVATE PNG::PNG)
+braver_test_program(_program apps_replay_page_test)
+target_link_libraries(${_program} PRIVATE PNG::PNG)
 set_tests_properties(apps_replay_page_test apps_view_command_test apps_replay_page_interaction_test PROPERTIES TIMEOUT 480)
 
 if(BRAVER_BENCHMARKS)
