@@ -21,10 +21,11 @@
 namespace braver {
 namespace {
 
-// Restores std::cout and std::cerr when it goes out of scope.
+// Restores std::cout and std::cerr when it goes out of scope. The captured streams are declared
+// (so constructed) before the saved buffers whose initializers use them (UBSan found the reverse).
 struct Redirect {
-  std::streambuf *out, *err;
   std::ostringstream captured_out, captured_err;
+  std::streambuf *out, *err;
   Redirect() : out(std::cout.rdbuf(captured_out.rdbuf())), err(std::cerr.rdbuf(captured_err.rdbuf())) {}
   ~Redirect() {
     std::cout.rdbuf(out);

@@ -22,9 +22,10 @@ option(BRAVER_TEST_PCH "Precompile the test programs' third-party headers once (
 if(BRAVER_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "BRAVER_FUZZ=ON needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
 endif()
+set(BRAVER_SANITIZE_OPT "-O1" CACHE STRING "Optimization level of the instrumented tree's libraries")
 if(BRAVER_SANITIZE OR BRAVER_FUZZ)
-  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
-  set(CMAKE_C_FLAGS_RELEASE "-O1 -g1 -DNDEBUG")
+  set(CMAKE_CXX_FLAGS_RELEASE "${BRAVER_SANITIZE_OPT} -g1 -DNDEBUG")
+  set(CMAKE_C_FLAGS_RELEASE "${BRAVER_SANITIZE_OPT} -g1 -DNDEBUG")
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   # BRAVER_SANITIZE_LINK_FLAGS: what a program linking these libraries needs (also the install
   # test's consumer project, tests/install/install_test.cmake).

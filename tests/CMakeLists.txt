@@ -55,7 +55,7 @@ function(braver_add_tests folder)
       list(APPEND _merged ${src})
       add_test(NAME ${exe} COMMAND $<TARGET_FILE:${folder}_tests> --gtest_filter=${_filter})
       # A filter that matched nothing would pass silently.
-      set_tests_properties(${exe} PROPERTIES FAIL_REGULAR_EXPRESSION "PASSED  \\] 0 tests")
+      set_tests_properties(${exe} PROPERTIES FAIL_REGULAR_EXPRESSION "Running 0 tests from")
       set_property(GLOBAL PROPERTY braver_test_program_${exe} ${folder}_tests)
     else()
       braver_test_executable(${exe} ${src})

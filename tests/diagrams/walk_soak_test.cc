@@ -3,6 +3,9 @@
 // growth (rows x columns x 8 bytes, reserved at build time and touched as it fills) is taken
 // out. The suite walks 120 s (BRAVER_TEST_TIME_SCALE shortens it to no less than 90 s); the
 // 10-minute soak of issue 14: BRAVER_SOAK_S=600 ctest -R walk_soak --output-on-failure.
+// Under AddressSanitizer the resident size grows with ASan's quarantine of freed blocks (up to
+// 256 MB: 79 MB per simulated minute here), so the memory measured there is the allocator's
+// live heap (__sanitizer_get_current_allocated_bytes, the log's preallocated rows included).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +14,17 @@
 #include <cstdlib>
 #include <fstream>
 #include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define BRAVER_SOAK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define BRAVER_SOAK_ASAN 1
+#endif
+#endif
+#ifdef BRAVER_SOAK_ASAN
+#include <sanitizer/allocator_interface.h>
+#endif
 
 #include "diagrams/walk_loop.h"
 #include "systems/framework/simulator.h"
@@ -24,6 +38,17 @@ double ResidentBytes() {
   long size = 0, resident = 0;
   f >> size >> resident;
   return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
+}
+
+// The memory whose growth would be a leak (bytes): resident memory less the log's touched rows,
+// or under ASan the live heap.
+double MeasuredBytes(double log_bytes) {
+#ifdef BRAVER_SOAK_ASAN
+  (void)log_bytes;
+  return static_cast<double>(__sanitizer_get_current_allocated_bytes());
+#else
+  return ResidentBytes() - log_bytes;
+#endif
 }
 
 // Least-squares slope of y over x.
@@ -59,7 +84,7 @@ TEST(WalkSoak, LongWalkKeepsMemoryFlatAndTheLogFinite) {
     ASSERT_GT(x.q[2], 0.25) << "the torso came down at t = " << s << " s";
     if (s >= 60.0) {
       t.push_back(s);
-      memory.push_back(ResidentBytes() - row_bytes * static_cast<double>(loop.log->num_rows(log_ctx)));
+      memory.push_back(MeasuredBytes(row_bytes * static_cast<double>(loop.log->num_rows(log_ctx))));
     }
   }
   for (const auto& c : loop.log->columns()) {
@@ -68,9 +93,14 @@ TEST(WalkSoak, LongWalkKeepsMemoryFlatAndTheLogFinite) {
   }
   const double slope_kb_per_min = Slope(t, memory) * 60.0 / 1024.0;
   const double log_kb_per_min = row_bytes * 500.0 * 60.0 / 1024.0;
-  std::printf("[ measured ] %.0f s walk: resident memory less the log, slope after the first minute %.2f KiB per simulated "
+#ifdef BRAVER_SOAK_ASAN
+  const char* measure = "ASan's live heap";
+#else
+  const char* measure = "resident memory less the log";
+#endif
+  std::printf("[ measured ] %.0f s walk: %s, slope after the first minute %.2f KiB per simulated "
               "minute (the log itself grows %.0f KiB/min); resident at the end %.1f MiB\n",
-              duration, slope_kb_per_min, log_kb_per_min, ResidentBytes() / 1048576.0);
+              duration, measure, slope_kb_per_min, log_kb_per_min, ResidentBytes() / 1048576.0);
   // One leaked 32-byte block per 2 ms tick would be 940 KiB/min.
   EXPECT_LT(std::abs(slope_kb_per_min), 64.0);
 }
