@@ -32,7 +32,7 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
   }
   if (root.IsNull()) return;
   if (!root.IsMap()) throw InputError(source + ": the controller configuration is a YAML map");
-  Params top(root, source, {"gait", "foot_placement", "swing_lead", "trunk", "tasks", "torque_qp", "joint_feedback"});
+  Params top(root, source, {"gait", "foot_placement", "swing_lead", "ground", "trunk", "tasks", "torque_qp", "joint_feedback"});
   c->period_s = top.GetDouble("period_s", c->period_s);
   c->swing_height = top.GetDouble("swing_height", c->swing_height);
   c->command_limit.accel = top.GetDouble("command_accel", c->command_limit.accel);
@@ -44,6 +44,7 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
       {"gait", [c](const Params& p) { ReadParams(p, &c->gait); }},
       {"foot_placement", [c](const Params& p) { ReadParams(p, &c->foot_placement); }},
       {"swing_lead", [c](const Params& p) { ReadParams(p, &c->swing_lead); }},
+      {"ground", [c](const Params& p) { ReadParams(p, &c->ground); }},
       {"trunk", [c](const Params& p) { ReadParams(p, &c->trunk); }},
       {"tasks", [c](const Params& p) { ReadParams(p, &c->tasks); }},
       {"torque_qp", [c](const Params& p) { ReadParams(p, &c->torque_qp); }},

@@ -9,6 +9,7 @@
 #include "solvers/ipopt_qp_solver.h"
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
+#include "systems/controllers/ground_estimator.h"
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/robot_model_block.h"
@@ -43,6 +44,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   auto& limit = b.Add<CommandRateLimiter>("command_limit", c.command_limit, T);
   auto& gait = b.Add<GaitScheduler>("gait_scheduler", c.gait, T);
   auto& place = b.Add<FootPlacement>("foot_placement", c.foot_placement, T);
+  auto& ground = b.Add<GroundEstimator>("ground_estimator", c.ground, T);
   auto& swing = b.Add<SwingTrajectory>("swing_trajectory", c.swing_height, T, c.swing_lead);
   auto& trunk = b.Add<TrunkPlanner>("trunk_planner", c.trunk, T);
   auto& wbp = b.Add<WholeBodyPlanner>("whole_body_planner", c.tasks, T);
@@ -56,6 +58,10 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.Connect(gait.gait(), place.gait());
   b.Connect(gait.gait(), swing.gait());
   b.Connect(place.targets(), swing.targets());
+  b.Connect(rm.model(), ground.model());
+  b.Connect(gait.gait(), ground.gait());
+  b.Connect(ground.ground(), place.ground());
+  b.Connect(ground.ground(), trunk.ground());
   b.Connect(rm.model(), trunk.model());
   b.Connect(limit.out(), place.command());
   b.Connect(limit.out(), trunk.command());

@@ -40,6 +40,15 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   ext_shift_max: 0.01      # m, largest equilibrium shift of that push (what the swing can still follow)
   k_y: 0.30                # s, lateral gain on the predicted velocity error (deadbeat ~ coth(w T_sw)/w)
 
+ground:                    # the ground plane from the stance feet (systems/controllers/ground_estimator.h)
+  footholds: 4             # footholds in the plane fit (one per stance; 6 tilted the plane over a 1 cm step's edge)
+  regularization: 0.01     # m^2, ridge weight on the slope (no slope along an axis the footholds do not span)
+  max_gradient: 0.27       # |dz/dxy| clamp (15 deg)
+  record_at: 0.25          # stance progress from which the foothold is taken
+  still_speed: 0.05        # m/s, only from a foot slower than this (loaded, not slipping)
+  tau: 0.1                 # s, low pass of the plane
+  deadband: 0.004          # m, the plane's rise applies beyond this only (flat ground: the walk without the plane)
+
 trunk:                     # eqs. 19-23 (systems/controllers/trunk_planner.h)
   com_height: -1           # m; <= 0: the CoM height of the initial stance
   kp_com: [0, 0, 300]      # 1/s^2 (horizontal CoM is steered by foot placement)
@@ -80,3 +89,8 @@ joint_feedback:            # eqs. 30-31 (systems/controllers/joint_feedback.h)
   kd_stance: [0.8, 0.8, 0.8]   # N m s/rad
   kp_swing: [60, 60, 60]
   kd_swing: [0.5, 0.5, 0.5]   # low: a foot pinned by an early touch-down made 1.5 chatter
+  chatter_threshold: 20    # (rad/s)^2: the rates' high-frequency power that shows an actuator delay (0: off)
+  chatter_tau: 0.04        # s, its low pass
+  chatter_arm_s: 2.5       # s, the guard watches the first 2.5 s (the first steps), then is disarmed
+  chatter_scale: 0.35      # the swing gains' factor once chattering (0-2 ticks of delay walk)
+  chatter_kd_stance_scale: 0.35  # the stance kd's factor once chattering

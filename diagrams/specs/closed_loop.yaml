@@ -14,6 +14,7 @@ systems:
         - {name: command_limit, type: CommandRateLimiter}      # v_d acceleration limit
         - {name: gait_scheduler, type: GaitScheduler}
         - {name: foot_placement, type: FootPlacement}
+        - {name: ground_estimator, type: GroundEstimator}     # the ground plane from the footholds
         - {name: swing_trajectory, type: SwingTrajectory, lift_height: 0.05}
         - {name: trunk_planner, type: TrunkPlanner}           # eqs. 19-23
         - {name: whole_body_planner, type: WholeBodyPlanner}  # eqs. 24-28
@@ -28,6 +29,10 @@ systems:
         - gait_scheduler.gait -> foot_placement.gait
         - gait_scheduler.gait -> swing_trajectory.gait
         - foot_placement.targets -> swing_trajectory.targets
+        - robot_model.model -> ground_estimator.model
+        - gait_scheduler.gait -> ground_estimator.gait
+        - ground_estimator.ground -> foot_placement.ground
+        - ground_estimator.ground -> trunk_planner.ground
         - robot_model.model -> trunk_planner.model
         - gait_scheduler.gait -> trunk_planner.gait
         - robot_model.model -> whole_body_planner.model

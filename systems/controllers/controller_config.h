@@ -6,6 +6,7 @@
 #include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
+#include "systems/controllers/ground_estimator.h"
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
@@ -21,6 +22,7 @@ struct ControllerConfig {
   FootPlacementConfig foot_placement;
   double swing_height = 0.05;    // m, lift height of the swing foot
   SwingLeadConfig swing_lead;    // the swing's horizontal lead on long steps
+  GroundEstimatorConfig ground;  // the ground plane the trunk height and the touch-down height follow
   TrunkPlannerConfig trunk;
   TaskGains tasks;
   double kinwbc_max_step = 0.3;  // rad, clamp of KinWBC's position correction

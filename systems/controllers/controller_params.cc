@@ -52,6 +52,15 @@ void ReadParams(const Params& p, TrunkPlannerConfig* c) {
   }
 }
 
+void ReadParams(const Params& p, GroundEstimatorConfig* c) {
+  c->footholds = p.GetInt("footholds", c->footholds);
+  for (auto [k, v] : {std::pair{"regularization", &c->regularization}, {"max_gradient", &c->max_gradient}, {"record_at", &c->record_at},
+                      {"still_speed", &c->still_speed}, {"tau", &c->tau},
+                      {"deadband", &c->deadband}}) {
+    Num(p, k, v);
+  }
+}
+
 void ReadParams(const Params& p, TaskGains* c) {
   Vec(p, "kp_rot", &c->kp_rot);
   Vec(p, "kd_rot", &c->kd_rot);
@@ -79,6 +88,11 @@ void ReadParams(const Params& p, JointFeedbackConfig* c) {
   Vec(p, "kd_stance", &c->kd_stance);
   Vec(p, "kp_swing", &c->kp_swing);
   Vec(p, "kd_swing", &c->kd_swing);
+  for (auto [k, v] : {std::pair{"chatter_threshold", &c->chatter_threshold}, {"chatter_tau", &c->chatter_tau}, {"chatter_scale", &c->chatter_scale},
+                      {"chatter_arm_s", &c->chatter_arm_s},
+                      {"chatter_kd_stance_scale", &c->chatter_kd_stance_scale}}) {
+    Num(p, k, v);
+  }
 }
 
 }  // namespace braver

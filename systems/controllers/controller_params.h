@@ -13,6 +13,7 @@ void ReadParams(const Params& p, CommandLimitConfig* c);
 void ReadParams(const Params& p, FootPlacementConfig* c);
 void ReadParams(const Params& p, SwingLeadConfig* c);
 void ReadParams(const Params& p, TrunkPlannerConfig* c);
+void ReadParams(const Params& p, GroundEstimatorConfig* c);
 void ReadParams(const Params& p, TaskGains* c);
 void ReadParams(const Params& p, TorqueQpConfig* c);
 void ReadParams(const Params& p, JointFeedbackConfig* c);

@@ -30,8 +30,9 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
   gait_ = DeclareInput<GaitState>("gait");
   command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
   w_ext_ = DeclareInput<Eigen::Matrix<double, 6, 1>>("external_wrench", "N, N m", Eigen::Matrix<double, 6, 1>::Zero());
+  ground_ = DeclareInput<GroundPlane>("ground", "m", GroundPlane{});
   targets_ = DeclareOutput<FootTargets>("targets", "m", &FootPlacement::CalcTargets,
-                                        {model_.index, gait_.index, command_.index, w_ext_.index});
+                                        {model_.index, gait_.index, command_.index, w_ext_.index, ground_.index});
   memory_ = DeclareState<Memory>("memory", Memory{});
 }
 
@@ -99,7 +100,8 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
     }
     lat = side * std::clamp(side * lat, config_.min_width, config_.max_width);
     const Eigen::Vector2d p = c_td + lat_td * left + fwd * heading + lat * left + shift;
-    out->touchdown[i] << p.x(), p.y(), config_.foot_radius + config_.touchdown_z;
+    const double rise = ctx.input(ground_).Rise(p.x(), p.y());
+    out->touchdown[i] << p.x(), p.y(), config_.foot_radius + config_.touchdown_z + (std::isfinite(rise) ? rise : 0.0);
   }
 }
 

@@ -96,15 +96,18 @@
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
 // offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
-// foot_radius + touchdown_z.
+// foot_radius + touchdown_z + rise(p_td), rise the height of the ground the stance feet measure
+// (input `ground`, GroundEstimator) at the target over the initial stance (0 when unconnected).
 //
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
 //        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
+//        ground GroundPlane (default flat),
 //        output targets FootTargets (liftoff and touchdown per leg, world).
 // State: the lift-off position of each leg, the last targets, e_i, the low-passed error and f_lp.
 #include <string>
 
 #include "systems/controllers/controller_types.h"
+#include "systems/controllers/ground_plane.h"
 #include "systems/controllers/robot_model_block.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
@@ -139,6 +142,7 @@ class FootPlacement final : public System {
   InputPort<GaitState> gait() const { return gait_; }
   InputPort<Eigen::Vector3d> command() const { return command_; }
   InputPort<Eigen::Matrix<double, 6, 1>> external_wrench() const { return w_ext_; }
+  InputPort<GroundPlane> ground() const { return ground_; }
   OutputPort<FootTargets> targets() const { return targets_; }
   void Update(Context& ctx) const override;
 
@@ -170,6 +174,7 @@ class FootPlacement final : public System {
   InputPort<GaitState> gait_;
   InputPort<Eigen::Vector3d> command_;
   InputPort<Eigen::Matrix<double, 6, 1>> w_ext_;
+  InputPort<GroundPlane> ground_;
   OutputPort<FootTargets> targets_;
   StateIndex<Memory> memory_;
 };

@@ -5,6 +5,29 @@
 // swing leg mostly position controlled) and the joint effort limits of the URDF. Non-finite
 // inputs never reach the output: the last finite tau* is held and counted.
 //
+// Chatter guard (actuator delay). The swing leg is light and its PD loop stiff: a delay of a few
+// samples between the controller and the drives (2-3 ticks, 4-6 ms) turns that loop into an
+// oscillator (~80 Hz, a 6-sample period) that tips the robot within 0.2 s of its first lift-off.
+// The guard watches the joint rates it reads: per joint j, with the second difference of the
+// rate over three samples
+//   d_k = qd_j,k - 2 qd_j,(k-1) + qd_j,(k-2)                         (rad/s)
+// and its low-passed power  E_j,k = E_j,(k-1) + (d_k^2 - E_j,(k-1)) dt / (chatter_tau + dt)
+// ((rad/s)^2), max_j E_j above chatter_threshold during the first chatter_arm_s of the run
+// latches the soft gains: chatter_scale x kp_swing, kd_swing and chatter_kd_stance_scale x
+// kd_stance (a stance leg rings on after a delayed touch-down). The first steps are where a delay
+// shows; a loop that passed them has its margin, and the guard is then disarmed so that a later
+// push's impact (E 68 after a 70 N lateral push, ringing out) cannot soften it. Measured
+// 2026-12-15 (10 s walks): the first 2.5 s of the nominal walk, the 7 kg cart, the box, 1.1 m/s
+// forward and backward, a 0.5 m/s lateral walk, encoder noise 0.002 rad and contact stiffness x3
+// peak at E <= 12.7 and never latch (their logs bit for bit those without the guard); 2 and 3
+// ticks of delay reach 20 within 0.1 s of the first lift-off; with the soft gains 2 ticks walk
+// 20 s at 0.05 and 0.3 m/s on every state, 3 ticks on the true state (on the estimated one 0.05
+// m/s walks, 0.3 falls; with the Mahony attitude both fall: swing x0.2 walks them all but lets a
+// foot scuff at the first lift-off under a 10 N lateral load from t = 0, which latches the guard
+// too (E 4700), tilt the robot by 0.5 rad). Impacts that latch it: friction 0.5's stick-slip, the
+// -10 N lateral start; both walk on with the soft gains.
+// chatter_threshold 0: no guard.
+//
 // Ports: inputs command JointCommand (tau^cmd), reference JointReference (q^d, q_dot^d),
 //        state RobotState (q, q_dot), gait GaitState; output tau Vector<6> (N m).
 #include <string>
@@ -23,6 +46,11 @@ struct JointFeedbackConfig {
   // contact, and with 1.5 the sampled D term (2 ms) chattered at +-40 N m between ticks and
   // bounced the robot into the air after large push-recovery steps.
   Eigen::Vector3d kd_swing{0.5, 0.5, 0.5};
+  double chatter_threshold = 20.0;       // (rad/s)^2, on E above; 0: off
+  double chatter_tau = 0.04;             // s, low pass of d^2
+  double chatter_arm_s = 2.5;            // s, the guard watches the first this of the run
+  double chatter_scale = 0.35;           // swing gains' factor once chattering (0-2 ticks of delay walk)
+  double chatter_kd_stance_scale = 0.35; // the stance kd's factor once chattering
 };
 
 class JointFeedback final : public System {
@@ -35,24 +63,33 @@ class JointFeedback final : public System {
   InputPort<GaitState> gait() const { return gait_; }
   OutputPort<Vector6d> tau() const { return tau_; }
   OutputPort<double> faults() const { return faults_; }
+  OutputPort<double> chatter() const { return chatter_; }  // max_j E_j ((rad/s)^2)
   void Update(Context& ctx) const override;
 
  private:
   struct Memory {
     Vector6d last = Vector6d::Zero();
     double faults = 0;
+    Vector6d qd1 = Vector6d::Zero(), qd2 = Vector6d::Zero();  // the last two finite joint rates
+    int rates_seen = 0;                                        // finite rates so far (up to 2)
+    Vector6d power = Vector6d::Zero();                         // E_j
+    bool softened = false;                                     // the soft gains are latched
+    double t = 0.0;                                            // s since the first sample
   };
   void CalcTau(const Context& ctx, Vector6d* out) const;
   void CalcFaults(const Context& ctx, double* out) const;
+  void CalcChatter(const Context& ctx, double* out) const { *out = ctx.state(memory_).power.maxCoeff(); }
 
   JointFeedbackConfig config_;
   Vector6d limits_;
+  double period_ = 0.0;
   InputPort<JointCommand> command_;
   InputPort<JointReference> reference_;
   InputPort<RobotState> state_;
   InputPort<GaitState> gait_;
   OutputPort<Vector6d> tau_;
   OutputPort<double> faults_;
+  OutputPort<double> chatter_;
   StateIndex<Memory> memory_;
 };
 

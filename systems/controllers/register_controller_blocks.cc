@@ -7,6 +7,7 @@
 #include "systems/controllers/controller_params.h"
 #include "systems/controllers/foot_placement.h"
 #include "systems/controllers/gait_scheduler.h"
+#include "systems/controllers/ground_estimator.h"
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/robot_model_block.h"
@@ -48,6 +49,10 @@ void RegisterControllerBlocks(BlockRegistry& r) {
   r.Register("FootPlacement", "touch-down targets: Raibert + capture point + integral term",
              WithConfig<FootPlacementConfig>([](const std::string& n, const Params& p, const FootPlacementConfig& c) {
                return std::make_unique<FootPlacement>(n, c, Period(p));
+             }));
+  r.Register("GroundEstimator", "the ground plane under the robot from the stance feet's footholds (ridge fit)",
+             WithConfig<GroundEstimatorConfig>([](const std::string& n, const Params& p, const GroundEstimatorConfig& c) {
+               return std::make_unique<GroundEstimator>(n, c, Period(p));
              }));
   r.Register("SwingTrajectory", "quintic swing-foot reference from lift-off to touch-down",
              [](const std::string& name, const Params& p) -> std::unique_ptr<System> {

@@ -37,7 +37,8 @@ TrunkPlanner::TrunkPlanner(std::string name, const TrunkPlannerConfig& c, double
   gait_ = DeclareInput<GaitState>("gait");
   command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
   w_ext_ = DeclareInput<Vector6d>("external_wrench", "N", Vector6d::Zero());
-  body_ = DeclareOutput<BodyReference>("body", "", &TrunkPlanner::CalcBody, {model_.index, command_.index});
+  ground_ = DeclareInput<GroundPlane>("ground", "m", GroundPlane{});
+  body_ = DeclareOutput<BodyReference>("body", "", &TrunkPlanner::CalcBody, {model_.index, command_.index, ground_.index});
   plan_ = DeclareOutput<ContactPlan>("plan", "N", &TrunkPlanner::CalcPlan, AllInputs(*this));
   memory_ = DeclareState<Memory>("memory", Memory{});
   work_ = DeclareScratch<Work>("qp", [] {
@@ -60,8 +61,10 @@ void TrunkPlanner::CalcBody(const Context& ctx, BodyReference* out) const {
   const Eigen::Vector3d& cmd = ctx.input(command_);
   const Eigen::Matrix3d& R = m.torso_rotation();
   const double yaw = mem.yaw_set ? mem.yaw_d : std::atan2(R(1, 0), R(0, 0));
-  const double z0 = config_.com_height > 0.0 ? config_.com_height : (mem.yaw_set ? mem.z0 : m.com_position().z());
-  out->com << m.com_position().x(), m.com_position().y(), z0;
+  const Eigen::Vector3d c = m.com_position();
+  const double z0 = config_.com_height > 0.0 ? config_.com_height : (mem.yaw_set ? mem.z0 : c.z());
+  const double rise = ctx.input(ground_).Rise(c.x(), c.y());
+  out->com << c.x(), c.y(), z0 + (std::isfinite(rise) ? rise : 0.0);
   out->com_vel << cmd.x(), cmd.y(), 0.0;
   out->rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   out->omega << 0.0, 0.0, cmd.z();

@@ -2,9 +2,11 @@
 // TrunkPlanner: the paper's trunk planner (Sec. III-A, eqs. 19-23) with disturbance
 // compensation, and the trunk references of Fig. 2.
 //
-// References (BodyReference): c^d = (c_x, c_y, z0) (z0 = com_height, or the CoM height at the
-// first sample when com_height <= 0) (the horizontal CoM is steered by the foot
-// placement, not by the stance forces of a point-foot biped), c_dot^d = (v_d,x, v_d,y, 0),
+// References (BodyReference): c^d = (c_x, c_y, z0 + rise(c_x, c_y)) (z0 = com_height, or the CoM
+// height at the first sample when com_height <= 0; rise: how far the ground the stance feet
+// measure, input `ground` (GroundEstimator), is above the initial stance at the CoM, 0 when
+// unconnected: on a slope the CoM keeps its height above the ground) (the horizontal CoM is
+// steered by the foot placement, not by the stance forces of a point-foot biped), c_dot^d = (v_d,x, v_d,y, 0),
 // R^d = Rz(yaw^d) level, omega^d = 0; yaw^d integrates the commanded yaw rate from the initial
 // heading.
 // Desired CoM wrench, eq. 21 (world, torque about the CoM):
@@ -19,13 +21,15 @@
 // W*_com,d = A F* (eq. 23). A failed solve keeps the last good plan and is counted.
 //
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (vx, vy m/s world; yaw rate
-// rad/s), external_wrench Vector<6> (W_ext, N and N m, default 0); outputs plan ContactPlan,
+// rad/s), external_wrench Vector<6> (W_ext, N and N m, default 0), ground GroundPlane (default
+// flat: no rise); outputs plan ContactPlan,
 // body BodyReference.
 #include <memory>
 #include <string>
 
 #include "solvers/dense_qp_solver.h"
 #include "systems/controllers/controller_types.h"
+#include "systems/controllers/ground_plane.h"
 #include "systems/controllers/robot_model_block.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
@@ -56,6 +60,7 @@ class TrunkPlanner final : public System {
   InputPort<GaitState> gait() const { return gait_; }
   InputPort<Eigen::Vector3d> command() const { return command_; }
   InputPort<Vector6d> external_wrench() const { return w_ext_; }
+  InputPort<GroundPlane> ground() const { return ground_; }
   OutputPort<ContactPlan> plan() const { return plan_; }
   OutputPort<BodyReference> body() const { return body_; }
   void Initialize(Context& ctx) const override;
@@ -82,6 +87,7 @@ class TrunkPlanner final : public System {
   InputPort<GaitState> gait_;
   InputPort<Eigen::Vector3d> command_;
   InputPort<Vector6d> w_ext_;
+  InputPort<GroundPlane> ground_;
   OutputPort<ContactPlan> plan_;
   OutputPort<BodyReference> body_;
   StateIndex<Memory> memory_;

@@ -41,6 +41,7 @@ struct Harness {
   GaitState gait;  // both standing
   Vector3d command = Vector3d::Zero();
   Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // W_ext
+  GroundPlane ground;  // flat, no rise
   std::unique_ptr<Diagram> diagram;
   std::unique_ptr<Simulator> sim;
   FootPlacement* fp = nullptr;
@@ -53,8 +54,10 @@ struct Harness {
     auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
     auto& cs = b.Add<ValueSource<Vector3d>>("command", &command);
     auto& ws = b.Add<ValueSource<Eigen::Matrix<double, 6, 1>>>("wrench", &wrench);
+    auto& gr = b.Add<ValueSource<GroundPlane>>("ground", &ground);
     auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
     fp = &b.Add<FootPlacement>("placement", c, kPeriod);
+    b.Connect(gr.y(), fp->ground());
     b.Connect(xs.y(), rm.state());
     b.Connect(rm.model(), fp->model());
     b.Connect(gs.y(), fp->gait());
@@ -129,6 +132,26 @@ TEST(FootPlacement, TouchdownFollowsTheDocumentedFormula) {
   }
 }
 
+// On a measured ground plane the touch-down height is foot_radius + touchdown_z + the plane's rise
+// at the target's (x, y); the horizontal target is unchanged.
+TEST(FootPlacement, TouchdownHeightFollowsTheGroundRise) {
+  const FootPlacementConfig c = ConstantVelocity();
+  for (int leg : {kLeft, kRight}) {
+    Harness h(c);
+    h.state = Translating(Vector3d(0.2, 0.05, 0.0));
+    h.Step();
+    h.Swing(leg, 0.3);
+    const Vector3d flat = h.Step().touchdown[leg];
+    h.ground.coeff << 0.02, 0.07, -0.05;  // z = 0.02 + 0.07 x - 0.05 y (a 4 deg, 3 deg slope)
+    h.ground.z_initial = 0.015;
+    const Vector3d td = h.Step().touchdown[leg];
+    const double rise = 0.02 + 0.07 * td.x() - 0.05 * td.y() - 0.015;
+    EXPECT_GT(std::abs(rise), 1e-3) << "leg " << leg;
+    EXPECT_NEAR(td.z(), c.foot_radius + c.touchdown_z + rise, 1e-12) << "leg " << leg;
+    EXPECT_LT((td - flat).head<2>().norm(), 1e-12) << "leg " << leg;
+  }
+}
+
 // A capture-point check of the constants: at rest with zero command, the target is the
 // predicted CoM plus the lateral offset only.
 TEST(FootPlacement, AtRestStepsBesideTheCoM) {
@@ -138,7 +161,7 @@ TEST(FootPlacement, AtRestStepsBesideTheCoM) {
   const FootTargets& t = h.Step();
   const Vector3d c = h.model.com_position();
   EXPECT_NEAR(t.touchdown[kRight].x(), c.x(), 1e-12);
-  EXPECT_NEAR(t.touchdown[kRight].y(), c.y() - 0.12, 1e-12);
+  EXPECT_NEAR(t.touchdown[kRight].y(), c.y() - FootPlacementConfig{}.lateral_offset, 1e-12);
   EXPECT_NEAR(t.touchdown[kRight].z(), 0.020, 1e-15);
 }
 
@@ -150,10 +173,11 @@ TEST(FootPlacement, StepsAreClamped) {
     double fwd, lat;  // expected offsets from the predicted CoM (heading frame), m
   };
   // Forward: step.x = (T_st / 2 + k_v) vx = (0.11 + k_v) vx. Lateral for the right leg:
-  // -0.12 + (0.11 + k_v) vy. Each case is far beyond its clamp for any k_v in [0, 0.3].
+  // -w + (0.11 + k_v) vy. Each case is far beyond its clamp for any k_v in [0, 0.3].
+  const double w = FootPlacementConfig{}.lateral_offset;
   const Case cases[] = {
-      {Vector3d(3.0, 0.0, 0), kRight, 0.20, -0.12},  // too long forward: max_step
-      {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, 0.12},  // too long backward
+      {Vector3d(3.0, 0.0, 0), kRight, 0.20, -w},  // too long forward: max_step
+      {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, w},  // too long backward
       {Vector3d(0.0, 2.0, 0), kRight, 0.0, -0.05},   // would cross under the CoM: min_width
       {Vector3d(0.0, -2.0, 0), kLeft, 0.0, 0.05},    // left foot likewise
       {Vector3d(0.0, -3.0, 0), kRight, 0.0, -0.30},  // too wide: max_width

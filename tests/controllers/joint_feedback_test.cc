@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -31,11 +33,12 @@ struct Harness {
   std::unique_ptr<Simulator> sim;
   JointFeedback* fb = nullptr;
 
-  explicit Harness(const Vector6d& limits = Limits()) {
+  explicit Harness(const Vector6d& limits = Limits(), const std::function<void(JointFeedbackConfig*)>& tweak = {}) {
     config.kp_stance << 20.0, 25.0, 30.0;
     config.kd_stance << 0.8, 0.9, 1.0;
     config.kp_swing << 60.0, 65.0, 70.0;
     config.kd_swing << 1.5, 1.6, 1.7;
+    if (tweak) tweak(&config);
     command.tau << 1.0, -2.0, 3.0, -0.5, 0.7, 2.5;
     reference.q << 0.02, -0.68, 1.32, -0.01, -0.72, 1.27;
     reference.qd << 0.1, -0.2, 0.3, 0.0, 0.5, -0.4;
@@ -62,12 +65,14 @@ struct Harness {
   }
   const Vector6d& Tau() const { return sim->context().Get(fb->tau()); }
   double Faults() const { return sim->context().Get(fb->faults()); }
-  // Eqs. 30-31 with the gains of each leg's phase.
-  Vector6d Expected() const {
+  double Chatter() const { return sim->context().Get(fb->chatter()); }
+  // Eqs. 30-31 with the gains of each leg's phase (soft: the chatter guard's gains).
+  Vector6d Expected(bool soft = false) const {
+    const double sw = soft ? config.chatter_scale : 1.0, st = soft ? config.chatter_kd_stance_scale : 1.0;
     Vector6d tau;
     for (int i = 0; i < 2; ++i) {
-      const Eigen::Vector3d kp = gait.stance[i] ? config.kp_stance : config.kp_swing;
-      const Eigen::Vector3d kd = gait.stance[i] ? config.kd_stance : config.kd_swing;
+      const Eigen::Vector3d kp = gait.stance[i] ? config.kp_stance : Eigen::Vector3d(sw * config.kp_swing);
+      const Eigen::Vector3d kd = gait.stance[i] ? Eigen::Vector3d(st * config.kd_stance) : Eigen::Vector3d(sw * config.kd_swing);
       for (int j = 0; j < 3; ++j) {
         const int k = 3 * i + j;
         tau(k) =
@@ -179,6 +184,90 @@ TEST(JointFeedback, RecoversAfterAFault) {
   const Vector6d tau = h.Step();
   EXPECT_LT((tau - h.Expected()).norm(), 1e-12);
   EXPECT_EQ(h.Faults(), 1.0);
+}
+
+// The chatter guard: joint rates alternating +-a about their mean every sample (an oscillation at
+// half the sample rate) have d_k = +-4a, so E settles at 16 a^2 with the time constant
+// chatter_tau. Below the threshold the gains stay; above it, within the armed window, the soft
+// gains latch (swing x chatter_scale, stance kd x chatter_kd_stance_scale) and stay after the
+// oscillation stops.
+void Alternate(Harness* h, const Vector6d& mean, double a, int samples) {
+  for (int k = 0; k < samples; ++k) {
+    h->state.v(6 + 2) = mean(2) + ((k % 2) ? a : -a);  // the left knee
+    h->Step();
+  }
+}
+
+TEST(JointFeedback, ChatterGuardLatchesTheSoftGainsAboveTheThreshold) {
+  for (double ratio : {0.5, 4.0}) {  // 16 a^2 / chatter_threshold
+    Harness h;
+    h.gait.stance[kRight] = false;  // right leg in swing
+    const Vector6d mean = h.state.v.tail<6>();
+    for (int k = 0; k < 5; ++k) h.Step();
+    EXPECT_EQ(h.Chatter(), 0.0) << "constant rates have no second difference";
+    const double a = std::sqrt(ratio * h.config.chatter_threshold / 16.0);
+    Alternate(&h, mean, a, 200);  // 200 samples = 9.5 chatter_tau: E within 1e-4 of 16 a^2
+    EXPECT_NEAR(h.Chatter(), 16.0 * a * a, 1e-3 * 16.0 * a * a) << ratio;
+    h.state.v.tail<6>() = mean;  // the oscillation stops
+    for (int k = 0; k < 400; ++k) h.Step();
+    EXPECT_LT(h.Chatter(), 1e-3 * h.config.chatter_threshold);
+    const bool soft = ratio > 1.0;
+    const Vector6d tau = h.Step();
+    EXPECT_LT((tau - h.Expected(soft)).norm(), 1e-12) << ratio << ": " << tau.transpose() << "\n" << h.Expected(soft).transpose();
+    EXPECT_GT((h.Expected(true) - h.Expected(false)).norm(), 0.1);  // the two gain sets differ here
+  }
+}
+
+// The guard is armed over the first chatter_arm_s only: the same oscillation later changes nothing.
+TEST(JointFeedback, ChatterGuardIsDisarmedAfterItsWindow) {
+  Harness h(Limits(), [](JointFeedbackConfig* c) { c->chatter_arm_s = 0.05; });
+  const Vector6d mean = h.state.v.tail<6>();
+  for (int k = 0; k < 40; ++k) h.Step();  // 80 ms
+  Alternate(&h, mean, std::sqrt(10.0 * h.config.chatter_threshold / 16.0), 200);
+  EXPECT_GT(h.Chatter(), 5.0 * h.config.chatter_threshold);
+  h.state.v.tail<6>() = mean;
+  EXPECT_LT((h.Step() - h.Expected(false)).norm(), 1e-12);
+  // chatter_threshold 0: no guard at all, inside the window too.
+  Harness off(Limits(), [](JointFeedbackConfig* c) { c->chatter_threshold = 0.0; });
+  Alternate(&off, mean, 10.0, 200);
+  off.state.v.tail<6>() = mean;
+  EXPECT_LT((off.Step() - off.Expected(false)).norm(), 1e-12);
+}
+
+// A lost (non-finite) rate sample neither feeds the guard's power nor resets it.
+TEST(JointFeedback, ChatterGuardSkipsNonFiniteRates) {
+  Harness h;
+  const Vector6d mean = h.state.v.tail<6>();
+  Alternate(&h, mean, 1.0, 100);
+  h.state.v(7) = kNaN;
+  h.Step();  // the output shows the state of the last sample's update
+  const double e = h.Chatter();
+  EXPECT_GT(e, 10.0);
+  for (int k = 0; k < 3; ++k) {
+    h.Step();
+    EXPECT_EQ(h.Chatter(), e) << k;
+  }
+  EXPECT_TRUE(std::isfinite(h.Chatter()));
+}
+
+TEST(JointFeedback, BadChatterGuardSettingsNameTheKey) {
+  const std::pair<const char*, std::function<void(JointFeedbackConfig*)>> cases[] = {
+      {"chatter_threshold", [](JointFeedbackConfig* c) { c->chatter_threshold = -1.0; }},
+      {"chatter_tau", [](JointFeedbackConfig* c) { c->chatter_tau = -0.1; }},
+      {"chatter_arm_s", [](JointFeedbackConfig* c) { c->chatter_arm_s = kNaN; }},
+      {"chatter_scale", [](JointFeedbackConfig* c) { c->chatter_scale = 0.0; }},
+      {"chatter_kd_stance_scale", [](JointFeedbackConfig* c) { c->chatter_kd_stance_scale = 1.5; }},
+  };
+  for (const auto& [key, bad] : cases) {
+    JointFeedbackConfig c;
+    bad(&c);
+    try {
+      JointFeedback("fb", c, Limits(), kPeriod);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

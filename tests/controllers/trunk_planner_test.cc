@@ -54,6 +54,7 @@ struct Harness {
   GaitState gait;
   Vector3d command = Vector3d::Zero();
   Vector6d w_ext = Vector6d::Zero();
+  GroundPlane ground;  // flat, no rise
   RobotModel model{test::BraverUrdf()};
   TrunkPlannerConfig config;
   std::unique_ptr<Diagram> diagram;
@@ -70,8 +71,10 @@ struct Harness {
     auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
     auto& cs = b.Add<ValueSource<Vector3d>>("command", &command);
     auto& ws = b.Add<ValueSource<Vector6d>>("w_ext", &w_ext);
+    auto& gr = b.Add<ValueSource<GroundPlane>>("ground", &ground);
     auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
     tp = &b.Add<TrunkPlanner>("trunk", c, kPeriod);
+    b.Connect(gr.y(), tp->ground());
     b.Connect(xs.y(), rm.state());
     b.Connect(rm.model(), tp->model());
     b.Connect(gs.y(), tp->gait());
@@ -194,6 +197,22 @@ TEST(TrunkPlanner, DefaultComHeightIsTheInitialCoMHeight) {
   EXPECT_NEAR(h.Plan().wrench_desired.z(), h.model.total_mass() * (kG + 300.0 * 0.03), 1e-6);
 }
 
+// On a measured ground plane the CoM reference is z0 + rise at the CoM (x, y), and W^d_z follows.
+TEST(TrunkPlanner, ComHeightFollowsTheGroundRise) {
+  const RobotState s = test::MakeState(test::NominalJoints());
+  Harness h(s, TrunkPlannerConfig{}, /*keep_config=*/true);
+  const double z0 = h.model.com_position().z();
+  h.Step();
+  h.ground.coeff << 0.01, 0.05, -0.02;  // z = 0.01 + 0.05 x - 0.02 y
+  h.ground.z_initial = 0.004;
+  h.Step();
+  const Vector3d c = h.model.com_position();
+  const double rise = 0.01 + 0.05 * c.x() - 0.02 * c.y() - 0.004;
+  EXPECT_GT(std::abs(rise), 5e-3);
+  EXPECT_NEAR(h.Body().com.z(), z0 + rise, 1e-12);
+  EXPECT_NEAR(h.Plan().wrench_desired.z(), h.model.total_mass() * (kG + 300.0 * (z0 + rise - c.z())), 1e-6);
+}
+
 // Double support at rest with the CoM above the line between the feet: the feet carry m g, and
 // the net moment about the CoM is the requested one (zero).
 TEST(TrunkPlanner, DoubleSupportAtRestCarriesTheWeight) {
@@ -244,8 +263,8 @@ TEST(TrunkPlanner, FrictionPyramidAndFzBoundsHold) {
   h.w_ext << -200.0, 150.0, 0.0, 0.0, 0.0, 0.0;
   const ContactPlan& p1 = h.Step();
   ExpectFeasible(p1, h.gait, h.config, "push");
-  EXPECT_NEAR(std::abs(p1.forces(0)), 0.6 * p1.forces(2), 1e-6);  // on the pyramid's edge
-  EXPECT_NEAR(std::abs(p1.forces(4)), 0.6 * p1.forces(5), 1e-6);
+  EXPECT_NEAR(std::abs(p1.forces(0)), h.config.mu * p1.forces(2), 1e-6);  // on the pyramid's edge
+  EXPECT_NEAR(std::abs(p1.forces(4)), h.config.mu * p1.forces(5), 1e-6);
   // A large upward disturbance: W^d_z < 0, the feet cannot pull: Fz = fz_min.
   h.w_ext << 0.0, 0.0, 3.0 * mg, 0.0, 0.0, 0.0;
   const ContactPlan& p2 = h.Step();

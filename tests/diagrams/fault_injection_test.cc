@@ -2,12 +2,14 @@
 // diagrams/sweeps/robustness.yaml at 0.05 m/s, on the true and on the estimated state, walks
 // (shortened to 5 s, the faults' windows inside it) and never sends a non-finite or out-of-limit
 // torque (checked on the log), except the rows the controller does not survive yet, whose
-// mechanism is checked instead (KnownLimits: a 2-tick delay against the joint feedback gains,
-// friction 0.35 at the first steps); a 2-tick actuator delay shifts the applied torques by exactly two
-// samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
+// mechanism is checked instead (KnownLimits: friction 0.5 on the estimated state and 0.35 at the
+// first steps); the class beyond the matrix's rows (FaultClass: slopes of 5 deg in each
+// direction); the delay's mechanism (the joint feedback's chatter guard off: 2
+// ticks fall); a 2-tick actuator delay shifts the applied torques by exactly two samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
 // the slope's normal and m g sin(s) up the slope; the controller keeps the nominal model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -53,6 +55,7 @@ std::vector<Fault> SingleFaults() {
       {"mahony", [](WalkOptions* o) { o->attitude = "mahony"; }},
       {"torque_limit_60", [](WalkOptions* o) { o->actuators.limit_fraction = 0.6; }},
       {"delay_1", [](WalkOptions* o) { o->actuators.delay_samples = 1; }},
+      {"delay_2", [](WalkOptions* o) { o->actuators.delay_samples = 2; }},
       {"torque_noise", [](WalkOptions* o) { o->actuators.noise_stddev = 0.5; o->actuators.seed = 5; }},
   };
 }
@@ -71,19 +74,26 @@ void ExpectTorquesFiniteAndWithinLimits(const WalkResult& r, const WalkOptions& 
   EXPECT_LE(f.max_applied_torque_ratio, 1.0 + 1e-12) << what;
 }
 
+// One fault at 0.05 m/s on the true or the estimated state; the torques are checked on its log.
+WalkResult RunFault(const Fault& fault, bool estimated, double duration, std::string* what) {
+  WalkOptions o = Walk(duration);
+  o.estimated_state = estimated;
+  fault.apply(&o);
+  WalkResult r = RunWalk(o);
+  *what = fault.name + (estimated ? " (estimated state)" : " (true state)");
+  ExpectTorquesFiniteAndWithinLimits(r, o, *what);
+  return r;
+}
+
 class SingleFault : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(SingleFault, WalksAtFiveCentimetresPerSecondWithFiniteTorquesWithinLimits) {
   const Fault fault = SingleFaults()[std::get<0>(GetParam())];
-  WalkOptions o = Walk(test::TestDuration(5.0, 3.0));
-  o.estimated_state = std::get<1>(GetParam());
-  fault.apply(&o);
-  const WalkResult r = RunWalk(o);
-  const std::string what = fault.name + (o.estimated_state ? " (estimated state)" : " (true state)");
-  ExpectTorquesFiniteAndWithinLimits(r, o, what);
+  std::string what;
+  const WalkResult r = RunFault(fault, std::get<1>(GetParam()), test::TestDuration(5.0, 3.0), &what);
   // Known limits (measured in robustness.yaml): friction 0.5 on the estimated state slips at
   // 0.86 s. When it walks, make it a survivor.
-  if (o.estimated_state && fault.name == "friction_0_5") {
+  if (std::get<1>(GetParam()) && fault.name == "friction_0_5") {
     EXPECT_TRUE(r.summary.fell) << what << " walks now: make it a survivor";
     return;
   }
@@ -99,25 +109,54 @@ INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Rang
                            return SingleFaults()[std::get<0>(info.param)].name + (std::get<1>(info.param) ? "_estimated" : "_truth");
                          });
 
-// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): a 2-tick actuator
-// delay with the default joint feedback (kp 20/60 N m/rad, kd 0.8/0.5 N m s/rad, stance/swing)
-// tips the robot within 1 s, and the same delay with those gains halved walks: the delay is
-// limited by the joint feedback loop. Friction 0.35 slips at the first steps on either state.
-// When the controller survives these, move them to SingleFaults().
-TEST(FaultInjection, KnownLimitsTwoTickDelayAgainstJointFeedbackAndLowFriction) {
+// The class beyond the matrix's rows at 0.05 m/s on both states (4 s each): slopes of 5 deg up,
+// down, left and right (measured 2026-12-15 with 20 s runs of `run walk`: they walk at 0.05 and
+// 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude). 3 ticks of delay
+// are not in the class yet: some walks survive, some fall (joint_feedback.h).
+class FaultClass : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+std::vector<Fault> ClassFaults() {
+  return {
+      {"slope_up_5", [](WalkOptions* o) { Terrain::ParseSlope("up:5", &o->plant.terrain); }},
+      {"slope_down_5", [](WalkOptions* o) { Terrain::ParseSlope("down:5", &o->plant.terrain); }},
+      {"slope_left_5", [](WalkOptions* o) { Terrain::ParseSlope("left:5", &o->plant.terrain); }},
+      {"slope_right_5", [](WalkOptions* o) { Terrain::ParseSlope("right:5", &o->plant.terrain); }},
+  };
+}
+
+TEST_P(FaultClass, WalksAtFiveCentimetresPerSecond) {
+  std::string what;
+  const WalkResult r = RunFault(ClassFaults()[std::get<0>(GetParam())], std::get<1>(GetParam()), test::TestDuration(4.0, 3.0), &what);
+  ASSERT_FALSE(r.summary.fell) << what << ": " << r.summary.reason;
+  EXPECT_EQ(r.summary.qp_failures, 0) << what;
+  EXPECT_LE(std::max(r.summary.max_abs_roll, r.summary.max_abs_pitch), 0.15) << what;  // upright
+  std::printf("[ measured ] %s: max |roll| %.4f, |pitch| %.4f rad, torso height min %.3f m\n", what.c_str(), r.summary.max_abs_roll,
+              r.summary.max_abs_pitch, r.summary.height_min);
+}
+
+INSTANTIATE_TEST_SUITE_P(Class, FaultClass, ::testing::Combine(::testing::Range(0, static_cast<int>(ClassFaults().size())), ::testing::Bool()),
+                         [](const auto& info) {
+                           return ClassFaults()[std::get<0>(info.param)].name + (std::get<1>(info.param) ? "_estimated" : "_truth");
+                         });
+
+// The delay's mechanism: with the joint feedback's chatter guard off (joint_feedback.h) the
+// default gains (kp 20/60 N m/rad, kd 0.8/0.5 N m s/rad, stance/swing) and 2 ticks of delay tip
+// the robot within 1 s (measured 0.59 s); with it the same walk goes on (SingleFaults' delay_2).
+TEST(FaultInjection, TwoTickDelayFallsWithoutTheChatterGuard) {
   WalkOptions o = Walk(3.0);
   o.actuators.delay_samples = 2;
+  o.controller.joint_feedback.chatter_threshold = 0.0;
   const WalkResult delayed = RunWalk(o);
   EXPECT_TRUE(delayed.summary.fell);
   EXPECT_LT(delayed.summary.fall_time_s, 1.5);
-  ExpectTorquesFiniteAndWithinLimits(delayed, o, "delay 2");
-  auto& jf = o.controller.joint_feedback;
-  jf.kp_stance *= 0.5;
-  jf.kd_stance *= 0.5;
-  jf.kp_swing *= 0.5;
-  jf.kd_swing *= 0.5;
-  const WalkResult soft = RunWalk(o);
-  EXPECT_FALSE(soft.summary.fell) << soft.summary.reason;
+  ExpectTorquesFiniteAndWithinLimits(delayed, o, "delay 2, no guard");
+}
+
+// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): friction 0.35 slips
+// at the first lift-off on either state (the CoM stands ~0.15 m beside the stance foot: a point
+// foot's force then needs friction ~0.15 / 0.38 = 0.39), and friction 0.5 on the estimated state
+// slips at the first steps (0.94 s). When the controller survives these, move them to SingleFaults().
+TEST(FaultInjection, KnownLimitsLowFriction) {
   for (bool estimated : {false, true}) {
     WalkOptions f = Walk(2.0);
     f.plant.contact.friction = 0.35;
@@ -126,17 +165,18 @@ TEST(FaultInjection, KnownLimitsTwoTickDelayAgainstJointFeedbackAndLowFriction) 
     EXPECT_TRUE(r.summary.fell) << estimated;
     ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.35");
   }
+  WalkOptions f = Walk(2.0);
+  f.plant.contact.friction = 0.5;
+  f.estimated_state = true;
+  const WalkResult r = RunWalk(f);
+  EXPECT_TRUE(r.summary.fell) << "friction 0.5 (estimated state) walks now: make it a survivor";
+  ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.5 (estimated state)");
 }
 
 // tau_applied_k = tau_(k-2) (the log's rows are the 2 ms controller samples), zero before.
 TEST(FaultInjection, ActuatorDelayOfTwoTicksShiftsTheAppliedTorquesByTwoSamples) {
   WalkOptions o = Walk(2.0);
   o.actuators.delay_samples = 2;
-  auto& jf = o.controller.joint_feedback;  // halved: the defaults do not survive 2 ticks (KnownLimits)
-  jf.kp_stance *= 0.5;
-  jf.kd_stance *= 0.5;
-  jf.kp_swing *= 0.5;
-  jf.kd_swing *= 0.5;
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const auto& log = *r.loop.log;

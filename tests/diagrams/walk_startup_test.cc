@@ -66,7 +66,6 @@ std::vector<StartCase> Cases() {
     for (bool comp : {false, true}) {
       for (const char* d : {"force:x:step:amp=3", "force:x:step:amp=-3", "force:y:step:amp=3", "force:y:step:amp=10",
                             "force:y:step:amp=-10", "torque:x:sine:amp=2.5:period=2"}) {
-        if (comp && v == 0.3 && std::string(d) == "force:y:step:amp=-10") continue;  // a known limit: below
         out.push_back({d, "", comp, v});
       }
       for (const char* l : {"cart", "box:start=0"}) out.push_back({"", l, comp, v});
@@ -90,18 +89,21 @@ TEST(StartUnderLoad, WithoutTheSensedStartThreeNewtonsForwardFall) {
   EXPECT_LT(r.summary.fall_time_s, 2.0);
 }
 
-// Known limits (measured 2026-12-15 on main): compensated, -10 N backward at 0 m/s and -10 N to
-// the right at 0.3 m/s from t = 0 fall (0.81 s, 0.77 s) with the default foot placement, whose
-// external-force shift counts a force as sustained only as far as its ext_tau = 0.4 s low pass
-// has seen it (the low-lag estimator's push recovery, README); the proposed estimate rises through
-// its moving average during the stand, so the shift lags the load in the first steps. With the
-// shift in full at once (ext_tau 0, the earlier default) both walk. Both facts are asserted, so a
-// fix shows here.
+// Known limit (measured 2026-12-15 on main): compensated, -10 N backward at 0 m/s from t = 0
+// falls (0.81 s) with the default foot placement, whose external-force shift counts a force as
+// sustained only as far as its ext_tau = 0.4 s low pass has seen it (the low-lag estimator's push
+// recovery, README); the proposed estimate rises through its moving average during the stand, so
+// the shift lags the load in the first steps. With the shift in full at once (ext_tau 0, the
+// earlier default) and the joint feedback's chatter guard off it walks (with the guard on, that
+// harder first step's impact latches the guard's soft gains and it falls; the guard's soft gains
+// in turn made -10 N to the right at 0.3 m/s, a known limit before, walk: it is in Cases()). Both
+// facts are asserted, so a fix shows here.
 TEST(StartUnderLoad, KnownLimitsTheShiftsLowPassAgainstALoadFromTimeZero) {
-  for (const StartCase& c : {StartCase{"force:x:step:amp=-10", "", true, 0.0}, StartCase{"force:y:step:amp=-10", "", true, 0.3}}) {
+  for (const StartCase& c : {StartCase{"force:x:step:amp=-10", "", true, 0.0}}) {
     WalkOptions o = StartOptions(c, 3.0);
     EXPECT_TRUE(RunWalk(o).summary.fell) << Name(c) << " walks now: move it into Cases()";
     o.controller.foot_placement.ext_tau = 0.0;
+    o.controller.joint_feedback.chatter_threshold = 0.0;
     const WalkSummary s = RunWalk(o).summary;
     EXPECT_FALSE(s.fell) << Name(c) << ": " << s.reason << " at " << s.fall_time_s << " s";
   }
