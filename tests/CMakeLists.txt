@@ -6,6 +6,13 @@
 # test, <folder>_<name>_test, running only that file's suites (--gtest_filter). It saves a link
 # per file (a sanitized link costs 3-5 s). A file that replaces operator new/delete or counts
 # allocations (tests/allocation_counter.h) stays a program of its own.
+# A test's time limit (s): the sanitized tree runs a closed-loop walk at ~7-20x the CPU
+# (diagrams_walk_loop_test, low_lag_estimation, walk_loop_mujoco and walk_startup take over 600 s).
+if(BRAVER_SANITIZE)
+  set(BRAVER_TEST_TIMEOUT 2400)
+else()
+  set(BRAVER_TEST_TIMEOUT 600)
+endif()
 option(BRAVER_TEST_FOLDER_PROGRAMS "One test program per tests/ folder, each file still its own ctest test" OFF)
 # braver_test_program(OUT TEST): the program target that runs ctest test TEST.
 function(braver_test_program out test)
@@ -63,7 +70,7 @@ function(braver_add_tests folder)
       add_test(NAME ${exe} COMMAND ${exe})
       set_property(GLOBAL PROPERTY braver_test_program_${exe} ${exe})
     endif()
-    set_tests_properties(${exe} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT 600)
+    set_tests_properties(${exe} PROPERTIES WORKING_DIRECTORY ${CMAKE_BINARY_DIR} TIMEOUT ${BRAVER_TEST_TIMEOUT})
   endforeach()
   if(_merged)
     braver_test_executable(${folder}_tests ${_merged})
