@@ -1,5 +1,6 @@
 #include "systems/controllers/joint_feedback.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -74,7 +75,13 @@ void JointFeedback::Update(Context& ctx) const {
     const Vector6d d = qd - 2.0 * m.qd1 + m.qd2;
     m.power += (d.cwiseAbs2() - m.power) * (period_ / (config_.chatter_tau + period_));
     const bool armed = config_.chatter_threshold > 0.0 && m.t <= config_.chatter_arm_s;
-    if (armed && m.power.maxCoeff() > config_.chatter_threshold) m.softened = true;
+    // Only a swing leg's joints can latch: a touch-down impact rings in the leg entering stance.
+    const GaitState& g = ctx.input(gait_);
+    double swing_power = 0.0;
+    for (int i = 0; i < kNumLegs; ++i) {
+      if (!g.stance[i]) swing_power = std::max(swing_power, m.power.segment<3>(3 * i).maxCoeff());
+    }
+    if (armed && swing_power > config_.chatter_threshold) m.softened = true;
   } else {
     ++m.rates_seen;
   }

@@ -12,8 +12,8 @@
 // rate over three samples
 //   d_k = qd_j,k - 2 qd_j,(k-1) + qd_j,(k-2)                         (rad/s)
 // and its low-passed power  E_j,k = E_j,(k-1) + (d_k^2 - E_j,(k-1)) dt / (chatter_tau + dt)
-// ((rad/s)^2), max_j E_j above chatter_threshold during the first chatter_arm_s of the run
-// latches the soft gains: chatter_scale x kp_swing, kd_swing and chatter_kd_stance_scale x
+// ((rad/s)^2), max_j E_j over the joints of the legs the gait has in swing above
+// chatter_threshold during the first chatter_arm_s of the run latches the soft gains: chatter_scale x kp_swing, kd_swing and chatter_kd_stance_scale x
 // kd_stance (a stance leg rings on after a delayed touch-down). The first steps are where a delay
 // shows; a loop that passed them has its margin, and the guard is then disarmed so that a later
 // push's impact (E 68 after a 70 N lateral push, ringing out) cannot soften it. Measured
@@ -26,6 +26,11 @@
 // foot scuff at the first lift-off under a 10 N lateral load from t = 0, which latches the guard
 // too (E 4700), tilt the robot by 0.5 rad). Impacts that latch it: friction 0.5's stick-slip, the
 // -10 N lateral start; both walk on with the soft gains.
+// Only swing legs latch it: the delay's oscillation is the swing leg's (its knee, 0.07-0.1 s
+// after the first lift-off, E 20-30 on the lifted leg and < 3 on the stance leg), while a
+// touch-down impact rings in the leg entering stance (a 5 deg slope to the right on the Mahony
+// attitude: the left knee E 20-28 at its first touch-down, 0.68 s, the right leg < 1), and the
+// soft gains latched there tipped that walk at 1.05 s (measured 2026-12-15 on 2 s logs).
 // chatter_threshold 0: no guard.
 //
 // Ports: inputs command JointCommand (tau^cmd), reference JointReference (q^d, q_dot^d),

@@ -190,10 +190,11 @@ TEST(JointFeedback, RecoversAfterAFault) {
 // half the sample rate) have d_k = +-4a, so E settles at 16 a^2 with the time constant
 // chatter_tau. Below the threshold the gains stay; above it, within the armed window, the soft
 // gains latch (swing x chatter_scale, stance kd x chatter_kd_stance_scale) and stay after the
-// oscillation stops.
-void Alternate(Harness* h, const Vector6d& mean, double a, int samples) {
+// oscillation stops. Only the joints of a leg in swing latch it (a touch-down rings in the leg
+// entering stance); E is every joint's.
+void Alternate(Harness* h, const Vector6d& mean, double a, int samples, int joint = 2) {  // 2: the left knee
   for (int k = 0; k < samples; ++k) {
-    h->state.v(6 + 2) = mean(2) + ((k % 2) ? a : -a);  // the left knee
+    h->state.v(6 + joint) = mean(joint) + ((k % 2) ? a : -a);
     h->Step();
   }
 }
@@ -206,7 +207,7 @@ TEST(JointFeedback, ChatterGuardLatchesTheSoftGainsAboveTheThreshold) {
     for (int k = 0; k < 5; ++k) h.Step();
     EXPECT_EQ(h.Chatter(), 0.0) << "constant rates have no second difference";
     const double a = std::sqrt(ratio * h.config.chatter_threshold / 16.0);
-    Alternate(&h, mean, a, 200);  // 200 samples = 9.5 chatter_tau: E within 1e-4 of 16 a^2
+    Alternate(&h, mean, a, 200, 5);  // the right (swing) knee; 200 samples = 9.5 chatter_tau: E within 1e-4 of 16 a^2
     EXPECT_NEAR(h.Chatter(), 16.0 * a * a, 1e-3 * 16.0 * a * a) << ratio;
     h.state.v.tail<6>() = mean;  // the oscillation stops
     for (int k = 0; k < 400; ++k) h.Step();
@@ -218,18 +219,35 @@ TEST(JointFeedback, ChatterGuardLatchesTheSoftGainsAboveTheThreshold) {
   }
 }
 
+// A stance leg's ringing (a touch-down impact) does not latch the guard, however strong; the same
+// oscillation on the swing leg does.
+TEST(JointFeedback, ChatterGuardReadsOnlyTheSwingLegs) {
+  for (int joint : {0, 1, 2, 3, 4, 5}) {
+    Harness h;
+    h.gait.stance[kRight] = false;  // right leg (joints 3-5) in swing, left (0-2) in stance
+    const Vector6d mean = h.state.v.tail<6>();
+    Alternate(&h, mean, std::sqrt(10.0 * h.config.chatter_threshold / 16.0), 200, joint);
+    EXPECT_GT(h.Chatter(), 5.0 * h.config.chatter_threshold) << joint;
+    h.state.v.tail<6>() = mean;
+    const bool soft = joint >= 3;
+    EXPECT_LT((h.Step() - h.Expected(soft)).norm(), 1e-12) << joint;
+  }
+}
+
 // The guard is armed over the first chatter_arm_s only: the same oscillation later changes nothing.
 TEST(JointFeedback, ChatterGuardIsDisarmedAfterItsWindow) {
   Harness h(Limits(), [](JointFeedbackConfig* c) { c->chatter_arm_s = 0.05; });
+  h.gait.stance[kRight] = false;  // the right knee in swing: it would latch inside the window
   const Vector6d mean = h.state.v.tail<6>();
   for (int k = 0; k < 40; ++k) h.Step();  // 80 ms
-  Alternate(&h, mean, std::sqrt(10.0 * h.config.chatter_threshold / 16.0), 200);
+  Alternate(&h, mean, std::sqrt(10.0 * h.config.chatter_threshold / 16.0), 200, 5);
   EXPECT_GT(h.Chatter(), 5.0 * h.config.chatter_threshold);
   h.state.v.tail<6>() = mean;
   EXPECT_LT((h.Step() - h.Expected(false)).norm(), 1e-12);
   // chatter_threshold 0: no guard at all, inside the window too.
   Harness off(Limits(), [](JointFeedbackConfig* c) { c->chatter_threshold = 0.0; });
-  Alternate(&off, mean, 10.0, 200);
+  off.gait.stance[kRight] = false;
+  Alternate(&off, mean, 10.0, 200, 5);
   off.state.v.tail<6>() = mean;
   EXPECT_LT((off.Step() - off.Expected(false)).norm(), 1e-12);
 }

@@ -139,6 +139,34 @@ INSTANTIATE_TEST_SUITE_P(Class, FaultClass, ::testing::Combine(::testing::Range(
                            return ClassFaults()[std::get<0>(info.param)].name + (std::get<1>(info.param) ? "_estimated" : "_truth");
                          });
 
+// The hidden-class case the chatter guard used to tip: a 5 deg slope to the right on the estimated
+// state with the Mahony attitude (4 s at 0.05 m/s). The left foot's first touch-down rings its
+// knee (E 20-28 (rad/s)^2 at 0.68 s); when a stance leg could latch the soft gains the robot fell
+// at 1.05 s. The guard reads only the swing legs now (joint_feedback.h): it does not latch here,
+// and the walk equals the one without the guard (same torques to the last bit).
+TEST(FaultInjection, RightFiveDegreeSlopeOnTheMahonyAttitudeWalksAndTheGuardStaysOff) {
+  WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
+  Terrain::ParseSlope("right:5", &o.plant.terrain);
+  o.estimated_state = true;
+  o.attitude = "mahony";
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  EXPECT_EQ(r.summary.qp_failures, 0);
+  // The first touch-down rolls the torso by 0.153 rad at 1.25 s (measured), recovered by 2 s; the
+  // fall limit is 0.8 rad.
+  EXPECT_LE(std::max(r.summary.max_abs_roll, r.summary.max_abs_pitch), 0.25);
+  ExpectTorquesFiniteAndWithinLimits(r, o, "right 5 deg, mahony");
+  WalkOptions off = o;
+  off.controller.joint_feedback.chatter_threshold = 0.0;
+  const WalkResult ro = RunWalk(off);
+  const FaultSummary a = SummarizeFaults(r.loop, r.log_context(), Terrain(o.plant.terrain), 1.0);
+  const FaultSummary b = SummarizeFaults(ro.loop, ro.log_context(), Terrain(o.plant.terrain), 1.0);
+  EXPECT_EQ(a.max_torque_ratio, b.max_torque_ratio) << "the guard latched";
+  EXPECT_EQ(r.summary.max_abs_roll, ro.summary.max_abs_roll) << "the guard latched";
+  std::printf("[ measured ] right 5 deg, mahony: max |roll| %.4f, |pitch| %.4f rad, torso height min %.3f m\n",
+              r.summary.max_abs_roll, r.summary.max_abs_pitch, r.summary.height_min);
+}
+
 // The delay's mechanism: with the joint feedback's chatter guard off (joint_feedback.h) the
 // default gains (kp 20/60 N m/rad, kd 0.8/0.5 N m s/rad, stance/swing) and 2 ticks of delay tip
 // the robot within 1 s (measured 0.59 s); with it the same walk goes on (SingleFaults' delay_2).
