@@ -94,3 +94,5 @@ joint_feedback:            # eqs. 30-31 (systems/controllers/joint_feedback.h)
   chatter_arm_s: 2.5       # s, the guard watches the first 2.5 s (the first steps), then is disarmed
   chatter_scale: 0.35      # the swing gains' factor once chattering (0-2 ticks of delay walk)
   chatter_kd_stance_scale: 0.35  # the stance kd's factor once chattering
+  chatter_scale_2: 0.2     # the swing gains' factor when the chatter persists (3 ticks of delay)
+  chatter_persist_s: 0.03  # s above the threshold that makes it persistent

@@ -90,7 +90,8 @@ void ReadParams(const Params& p, JointFeedbackConfig* c) {
   Vec(p, "kd_swing", &c->kd_swing);
   for (auto [k, v] : {std::pair{"chatter_threshold", &c->chatter_threshold}, {"chatter_tau", &c->chatter_tau}, {"chatter_scale", &c->chatter_scale},
                       {"chatter_arm_s", &c->chatter_arm_s},
-                      {"chatter_kd_stance_scale", &c->chatter_kd_stance_scale}}) {
+                      {"chatter_kd_stance_scale", &c->chatter_kd_stance_scale}, {"chatter_scale_2", &c->chatter_scale_2},
+                      {"chatter_persist_s", &c->chatter_persist_s}}) {
     Num(p, k, v);
   }
 }

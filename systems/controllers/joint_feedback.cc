@@ -19,6 +19,12 @@ JointFeedback::JointFeedback(std::string name, const JointFeedbackConfig& c, con
   if (!(c.chatter_kd_stance_scale > 0.0 && c.chatter_kd_stance_scale <= 1.0)) {
     throw InputError("joint feedback: chatter_kd_stance_scale must be in (0, 1], got " + std::to_string(c.chatter_kd_stance_scale));
   }
+  if (!(c.chatter_scale_2 > 0.0 && c.chatter_scale_2 <= c.chatter_scale)) {
+    throw InputError("joint feedback: chatter_scale_2 must be in (0, chatter_scale], got " + std::to_string(c.chatter_scale_2));
+  }
+  if (!(c.chatter_persist_s >= 0.0 && c.chatter_persist_s <= 3600.0)) {
+    throw InputError("joint feedback: chatter_persist_s must be in [0, 3600] s, got " + std::to_string(c.chatter_persist_s));
+  }
   if (!(c.chatter_scale > 0.0 && c.chatter_scale <= 1.0)) {
     throw InputError("joint feedback: chatter_scale must be in (0, 1], got " + std::to_string(c.chatter_scale));
   }
@@ -40,8 +46,8 @@ void JointFeedback::CalcTau(const Context& ctx, Vector6d* out) const {
   const RobotState& x = ctx.input(state_);
   const GaitState& g = ctx.input(gait_);
   const Memory& mem = ctx.state(memory_);
-  const double swing = mem.softened ? config_.chatter_scale : 1.0;
-  const double stance_kd = mem.softened ? config_.chatter_kd_stance_scale : 1.0;
+  const double swing = mem.level == 0 ? 1.0 : (mem.level == 1 ? config_.chatter_scale : config_.chatter_scale_2);
+  const double stance_kd = mem.level > 0 ? config_.chatter_kd_stance_scale : 1.0;
   Vector6d kp, kd;
   for (int i = 0; i < kNumLegs; ++i) {
     kp.segment<3>(3 * i) = g.stance[i] ? config_.kp_stance : Eigen::Vector3d(swing * config_.kp_swing);
@@ -81,7 +87,10 @@ void JointFeedback::Update(Context& ctx) const {
     for (int i = 0; i < kNumLegs; ++i) {
       if (!g.stance[i]) swing_power = std::max(swing_power, m.power.segment<3>(3 * i).maxCoeff());
     }
-    if (armed && swing_power > config_.chatter_threshold) m.softened = true;
+    if (armed && swing_power > config_.chatter_threshold) {
+      m.above_s += period_;
+      m.level = std::max(m.level, m.above_s > config_.chatter_persist_s ? 2 : 1);
+    }
   } else {
     ++m.rates_seen;
   }

@@ -31,6 +31,11 @@
 // touch-down impact rings in the leg entering stance (a 5 deg slope to the right on the Mahony
 // attitude: the left knee E 20-28 at its first touch-down, 0.68 s, the right leg < 1), and the
 // soft gains latched there tipped that walk at 1.05 s (measured 2026-12-15 on 2 s logs).
+// Persistent chatter: if the swing power stays above the threshold for more than
+// chatter_persist_s in all (inside the window), the swing gains drop further, to chatter_scale_2 x
+// (3 ticks of delay, 6 ms: the soft gains alone left 0.3 m/s diverging or falling at 0.63-0.71 s
+// on every set-up; with this it walks 20 s on all three). A scuff's impact (the -10 N lateral
+// start: 18 ms above) stays at the soft gains. Measured 2026-12-15, 20 s `run walk` logs.
 // chatter_threshold 0: no guard.
 //
 // Ports: inputs command JointCommand (tau^cmd), reference JointReference (q^d, q_dot^d),
@@ -56,6 +61,8 @@ struct JointFeedbackConfig {
   double chatter_arm_s = 2.5;            // s, the guard watches the first this of the run
   double chatter_scale = 0.35;           // swing gains' factor once chattering (0-2 ticks of delay walk)
   double chatter_kd_stance_scale = 0.35; // the stance kd's factor once chattering
+  double chatter_scale_2 = 0.2;          // swing gains' factor when the chatter persists (3 ticks)
+  double chatter_persist_s = 0.03;       // s above the threshold that makes it persistent
 };
 
 class JointFeedback final : public System {
@@ -78,7 +85,8 @@ class JointFeedback final : public System {
     Vector6d qd1 = Vector6d::Zero(), qd2 = Vector6d::Zero();  // the last two finite joint rates
     int rates_seen = 0;                                        // finite rates so far (up to 2)
     Vector6d power = Vector6d::Zero();                         // E_j
-    bool softened = false;                                     // the soft gains are latched
+    int level = 0;                                             // 0 full gains, 1 soft, 2 softer (latched)
+    double above_s = 0.0;                                      // s the swing power has been above the threshold
     double t = 0.0;                                            // s since the first sample
   };
   void CalcTau(const Context& ctx, Vector6d* out) const;

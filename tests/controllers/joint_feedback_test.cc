@@ -66,9 +66,11 @@ struct Harness {
   const Vector6d& Tau() const { return sim->context().Get(fb->tau()); }
   double Faults() const { return sim->context().Get(fb->faults()); }
   double Chatter() const { return sim->context().Get(fb->chatter()); }
-  // Eqs. 30-31 with the gains of each leg's phase (soft: the chatter guard's gains).
-  Vector6d Expected(bool soft = false) const {
-    const double sw = soft ? config.chatter_scale : 1.0, st = soft ? config.chatter_kd_stance_scale : 1.0;
+  // Eqs. 30-31 with the gains of each leg's phase (soft: the chatter guard's gains; softer: its
+  // persistent-chatter swing gains).
+  Vector6d Expected(bool soft = false, bool softer = false) const {
+    const double sw = softer ? config.chatter_scale_2 : (soft ? config.chatter_scale : 1.0);
+    const double st = soft || softer ? config.chatter_kd_stance_scale : 1.0;
     Vector6d tau;
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector3d kp = gait.stance[i] ? config.kp_stance : Eigen::Vector3d(sw * config.kp_swing);
@@ -201,7 +203,7 @@ void Alternate(Harness* h, const Vector6d& mean, double a, int samples, int join
 
 TEST(JointFeedback, ChatterGuardLatchesTheSoftGainsAboveTheThreshold) {
   for (double ratio : {0.5, 4.0}) {  // 16 a^2 / chatter_threshold
-    Harness h;
+    Harness h(Limits(), [](JointFeedbackConfig* c) { c->chatter_persist_s = 10.0; });  // level 1 only
     h.gait.stance[kRight] = false;  // right leg in swing
     const Vector6d mean = h.state.v.tail<6>();
     for (int k = 0; k < 5; ++k) h.Step();
@@ -219,6 +221,22 @@ TEST(JointFeedback, ChatterGuardLatchesTheSoftGainsAboveTheThreshold) {
   }
 }
 
+// Chatter that stays above the threshold longer than chatter_persist_s latches the softer swing
+// gains (chatter_scale_2): with 16 a^2 = 4 x the threshold E passes the
+// threshold after tau ln(4/3) = 11.5 ms and stays above: 200 samples (0.4 s) pass 0.03 s.
+TEST(JointFeedback, PersistentChatterLatchesTheSofterSwingGains) {
+  for (double persist : {0.03, 10.0}) {
+    Harness h(Limits(), [persist](JointFeedbackConfig* c) { c->chatter_persist_s = persist; });
+    h.gait.stance[kRight] = false;
+    const Vector6d mean = h.state.v.tail<6>();
+    Alternate(&h, mean, std::sqrt(4.0 * h.config.chatter_threshold / 16.0), 200, 5);
+    h.state.v.tail<6>() = mean;
+    const bool softer = persist < 1.0;
+    EXPECT_LT((h.Step() - h.Expected(true, softer)).norm(), 1e-12) << persist;
+    EXPECT_GT((h.Expected(true, true) - h.Expected(true, false)).norm(), 0.1);  // the two differ here
+  }
+}
+
 // A stance leg's ringing (a touch-down impact) does not latch the guard, however strong; the same
 // oscillation on the swing leg does.
 TEST(JointFeedback, ChatterGuardReadsOnlyTheSwingLegs) {
@@ -229,8 +247,8 @@ TEST(JointFeedback, ChatterGuardReadsOnlyTheSwingLegs) {
     Alternate(&h, mean, std::sqrt(10.0 * h.config.chatter_threshold / 16.0), 200, joint);
     EXPECT_GT(h.Chatter(), 5.0 * h.config.chatter_threshold) << joint;
     h.state.v.tail<6>() = mean;
-    const bool soft = joint >= 3;
-    EXPECT_LT((h.Step() - h.Expected(soft)).norm(), 1e-12) << joint;
+    const bool soft = joint >= 3;  // 10 x the threshold for 0.4 s: persistent, the softer gains
+    EXPECT_LT((h.Step() - h.Expected(soft, soft)).norm(), 1e-12) << joint;
   }
 }
 
@@ -275,6 +293,8 @@ TEST(JointFeedback, BadChatterGuardSettingsNameTheKey) {
       {"chatter_arm_s", [](JointFeedbackConfig* c) { c->chatter_arm_s = kNaN; }},
       {"chatter_scale", [](JointFeedbackConfig* c) { c->chatter_scale = 0.0; }},
       {"chatter_kd_stance_scale", [](JointFeedbackConfig* c) { c->chatter_kd_stance_scale = 1.5; }},
+      {"chatter_scale_2", [](JointFeedbackConfig* c) { c->chatter_scale_2 = 0.5; }},
+      {"chatter_persist_s", [](JointFeedbackConfig* c) { c->chatter_persist_s = -1.0; }},
   };
   for (const auto& [key, bad] : cases) {
     JointFeedbackConfig c;

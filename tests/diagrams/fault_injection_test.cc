@@ -167,6 +167,26 @@ TEST(FaultInjection, RightFiveDegreeSlopeOnTheMahonyAttitudeWalksAndTheGuardStay
               r.summary.max_abs_roll, r.summary.max_abs_pitch, r.summary.height_min);
 }
 
+// 3 ticks (6 ms) of actuator delay at 0.3 m/s on the estimated state (4 s): the soft gains alone
+// fell at 0.63 s; the persistent chatter's softer swing gains (joint_feedback.h) walk it. At
+// 0.05 m/s 3 ticks still fall (0.69-0.75 s, a known limit: the README's matrix section).
+TEST(FaultInjection, ThreeTickDelayWalksAtThirtyCentimetresPerSecondOnTheEstimatedState) {
+  WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
+  o.speed = 0.3;
+  o.estimated_state = true;
+  o.actuators.delay_samples = 3;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  EXPECT_FALSE(r.summary.diverged) << r.summary.reason;
+  EXPECT_EQ(r.summary.qp_failures, 0);
+  ExpectTorquesFiniteAndWithinLimits(r, o, "delay 3 at 0.3 m/s");
+  o.controller.joint_feedback.chatter_persist_s = 3600.0;  // the soft gains only: falls
+  const WalkResult soft = RunWalk(o);
+  EXPECT_TRUE(soft.summary.fell || soft.summary.diverged);
+  std::printf("[ measured ] delay 3, 0.3 m/s estimated: max |roll| %.4f, |pitch| %.4f rad; soft gains only: fell at %.3f s\n",
+              r.summary.max_abs_roll, r.summary.max_abs_pitch, soft.summary.duration_s);
+}
+
 // The delay's mechanism: with the joint feedback's chatter guard off (joint_feedback.h) the
 // default gains (kp 20/60 N m/rad, kd 0.8/0.5 N m s/rad, stance/swing) and 2 ticks of delay tip
 // the robot within 1 s (measured 0.59 s); with it the same walk goes on (SingleFaults' delay_2).
