@@ -21,8 +21,7 @@
 // forward and backward, a 0.5 m/s lateral walk, encoder noise 0.002 rad and contact stiffness x3
 // peak at E <= 12.7 and never latch (their logs bit for bit those without the guard); 2 and 3
 // ticks of delay reach 20 within 0.1 s of the first lift-off; with the soft gains 2 ticks walk
-// 20 s at 0.05 and 0.3 m/s on every state, 3 ticks on the true state (on the estimated one 0.05
-// m/s walks, 0.3 falls; with the Mahony attitude both fall: swing x0.2 walks them all but lets a
+// 20 s at 0.05 and 0.3 m/s on every state (3 ticks: below; swing x0.2 from the first latch lets a
 // foot scuff at the first lift-off under a 10 N lateral load from t = 0, which latches the guard
 // too (E 4700), tilt the robot by 0.5 rad). Impacts that latch it: friction 0.5's stick-slip, the
 // -10 N lateral start; both walk on with the soft gains.

@@ -112,7 +112,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Rang
 // The class beyond the matrix's rows at 0.05 m/s on both states (4 s each): slopes of 5 deg up,
 // down, left and right (measured 2026-12-15 with 20 s runs of `run walk`: they walk at 0.05 and
 // 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude). 3 ticks of delay
-// are not in the class yet: some walks survive, some fall (joint_feedback.h).
+// are not in the class yet: 0.3 m/s walks (ThreeTickDelay... below), 0.05 m/s falls.
 class FaultClass : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 std::vector<Fault> ClassFaults() {
