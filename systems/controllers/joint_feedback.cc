@@ -19,14 +19,14 @@ JointFeedback::JointFeedback(std::string name, const JointFeedbackConfig& c, con
   if (!(c.chatter_kd_stance_scale > 0.0 && c.chatter_kd_stance_scale <= 1.0)) {
     throw InputError("joint feedback: chatter_kd_stance_scale must be in (0, 1], got " + std::to_string(c.chatter_kd_stance_scale));
   }
+  if (!(c.chatter_scale > 0.0 && c.chatter_scale <= 1.0)) {
+    throw InputError("joint feedback: chatter_scale must be in (0, 1], got " + std::to_string(c.chatter_scale));
+  }
   if (!(c.chatter_scale_2 > 0.0 && c.chatter_scale_2 <= c.chatter_scale)) {
     throw InputError("joint feedback: chatter_scale_2 must be in (0, chatter_scale], got " + std::to_string(c.chatter_scale_2));
   }
   if (!(c.chatter_persist_s >= 0.0 && c.chatter_persist_s <= 3600.0)) {
     throw InputError("joint feedback: chatter_persist_s must be in [0, 3600] s, got " + std::to_string(c.chatter_persist_s));
-  }
-  if (!(c.chatter_scale > 0.0 && c.chatter_scale <= 1.0)) {
-    throw InputError("joint feedback: chatter_scale must be in (0, 1], got " + std::to_string(c.chatter_scale));
   }
   period_ = period_s;
   DeclarePeriod(period_s);
