@@ -55,7 +55,10 @@ class GroundEstimator final : public System {
 
  private:
   struct Memory {
-    Eigen::Vector3d footholds[kMaxFootholds];
+    Memory() {
+      for (Eigen::Vector3d& p : footholds) p.setZero();
+    }
+    Eigen::Vector3d footholds[kMaxFootholds];  // m, world; the first count are valid
     int count = 0, next = 0;
     bool recorded[kNumLegs] = {true, true};  // this stance's foothold is taken
     bool initialized = false;
