@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "plants/disturbance_spec.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -48,7 +49,12 @@ void Print(const char* what, int seed, const std::vector<CompensationVariant>& v
                 v.wrench_true_mean[1], v.wrench_true_mean[2], v.estimate_rmse[0], v.estimate_rmse[1], v.estimate_rmse[2]);
 }
 
-const std::vector<int> kSeeds = {1, 2, 3};
+// Seeds 1-3 (sanitizers: 1-2, still a spread).
+const std::vector<int> kSeeds = [] {
+  std::vector<int> seeds = {1, 2, 3};
+  seeds.resize(test::TestCount(3, 2));
+  return seeds;
+}();
 
 // The pitch RMS falls from off to proposed at every seed by at least `floor_deg`, and by more
 // than ten times the seed-to-seed spread (max - min) of the proposed walk's pitch RMS.
@@ -103,19 +109,20 @@ TEST(CompensationComparison, DraggingTheCartPullsWithItsFrictionAndCompensationL
 }
 
 // The box of Sec. V-B (2 kg on the torso for 10 s, here from 1 s to 11 s of a 12 s walk at
-// 0.05 m/s, statistics from 3 s): its weight is the external force, so the true mean f_z over
-// [3, 12) s is -m g (11 - 3) / (12 - 3) = -17.44 N (within 5 %: the box also moves with the
-// torso); the proposed estimate tracks it, its removal at 11 s included; every variant walks
+// 0.05 m/s, statistics from 3 s; the removal's transient is part of the claim, so the sanitizers
+// walk it whole, on fewer seeds): its weight is the external force, so the true mean f_z over [3, 12) s is
+// -m g (11 - 3) / (12 - 3) = -17.44 N (within 5 %: the box also moves with the torso); the proposed estimate tracks it, its removal at 11 s included; every variant walks
 // (the paper's hardware robot fell without compensation, ours does not: README), and
 // compensating by the proposed estimate lowers the pitch RMS below the uncompensated walk's.
 TEST(CompensationComparison, CarryingTheBoxItsWeightIsEstimatedAndCompensationLowersThePitch) {
   CompensationComparisonOptions o;
-  ApplyLoadSpec("box:mass=2:start=1:duration=10", &o.walk.plant);
+  const double duration = 12.0;
+  ApplyLoadSpec("box:mass=2:start=1:duration=" + std::to_string(duration - 2.0), &o.walk.plant);
   o.walk.speed = 0.05;
-  o.walk.duration_s = 12.0;
+  o.walk.duration_s = duration;
   o.t0_s = 3.0;
   const auto runs = OverSeeds(o, kSeeds);
-  const double weight_mean = -2.0 * kG * (11.0 - 3.0) / (12.0 - 3.0);
+  const double weight_mean = -2.0 * kG * (duration - 1.0 - 3.0) / (duration - 3.0);
   for (size_t s = 0; s < runs.size(); ++s) {
     const auto& variants = runs[s];
     Print("box", kSeeds[s], variants);

@@ -14,6 +14,7 @@
 #include "diagrams/walk_run.h"
 #include "systems/estimators/gait_noise_canceller.h"
 #include "systems/primitives/moving_average.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -40,7 +41,7 @@ class FifthFigure : public ::testing::TestWithParam<SineCase> {};
 
 TEST_P(FifthFigure, TracksTheSineWithoutTheMovingAveragesLag) {
   const SineCase& c = GetParam();
-  const WalkResult r = RunWalk(Walk(12.0, {c.disturbance}));
+  const WalkResult r = RunWalk(Walk(test::TestDuration(12.0, 6.0), {c.disturbance}));  // sanitizers: shorter
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const auto& log = *r.loop.log;
   const double low = LogRmse(log, r.log_context(), ObserverColumn(c.column, "lowlag"), c.truth, 2.0);
@@ -59,7 +60,8 @@ INSTANTIATE_TEST_SUITE_P(ForceAndTorque, FifthFigure,
 // The 60 N, 0.1 s forward push at 5 s: the estimate's peak and the delay of its centroid (the
 // time average weighted by the estimate over [4.9, 5.6) s) after the truth's.
 TEST(LowLagEstimation, SeesThePushAtItsSizeAndWithoutDelay) {
-  const WalkResult r = RunWalk(Walk(7.0, {"force:x:pulse:amp=60:start=5:duration=0.1"}));
+  const double start = test::TestEventTime(5.0, 0.4, 2.0);  // sanitizers: whole gait cycles earlier
+  const WalkResult r = RunWalk(Walk(start + 2.0, {"force:x:pulse:amp=60:start=" + std::to_string(start) + ":duration=0.1"}));
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const auto t = r.loop.log->Series(r.log_context(), "t");
   const auto truth = r.loop.log->Series(r.log_context(), "f_ext_true_x");
@@ -67,7 +69,7 @@ TEST(LowLagEstimation, SeesThePushAtItsSizeAndWithoutDelay) {
     double s = 0, st = 0;
     *peak = 0;
     for (size_t k = 0; k < t.size(); ++k) {
-      if (t[k] < 4.9 || t[k] >= 5.6) continue;
+      if (t[k] < start - 0.1 || t[k] >= start + 0.6) continue;
       s += y[k];
       st += y[k] * t[k];
       *peak = std::max(*peak, y[k]);
@@ -100,7 +102,7 @@ class NoiseFloor : public ::testing::TestWithParam<FloorCase> {};
 
 TEST_P(NoiseFloor, IsWithinTheBound) {
   const auto [speed, cycle] = GetParam();
-  WalkOptions o = Walk(12.0, {}, speed);
+  WalkOptions o = Walk(test::TestDuration(12.0, 6.0), {}, speed);
   o.controller.gait.cycle_s = cycle;
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
@@ -137,7 +139,7 @@ INSTANTIATE_TEST_SUITE_P(SpeedsAndCycles, NoiseFloor,
 // cut-off and at most 1.5 x the proposed estimator's.
 ObserverComparison Table(double gyro_noise) {
   ObserverComparisonOptions o;
-  o.runs = 3;
+  o.runs = test::TestCount(3, 1);  // sanitizers: one seed
   o.gyro_noise = gyro_noise;
   o.observers = {"proposed", "lowlag", "gm:200", "gm:100", "gm:50", "gm:15", "gm:10", "gm:5", "gm:1", "gm:0.1"};
   return CompareObservers(o);
@@ -198,7 +200,7 @@ WalkResult Compensated(const std::string& estimator, double duration, const std:
 TEST(LowLagEstimation, CompensatesTheLateralStepNoWorse) {
   double rms[2];
   for (int i = 0; i < 2; ++i) {
-    const WalkResult r = Compensated(i ? "lowlag" : "proposed", 20.0, "force:y:step:amp=10:start=2");
+    const WalkResult r = Compensated(i ? "lowlag" : "proposed", test::TestDuration(20.0, 8.0), "force:y:step:amp=10:start=2");
     ASSERT_FALSE(r.summary.fell) << r.summary.reason;
     const double y0 = r.loop.log->Series(r.log_context(), "base_y").front();
     rms[i] = LogRms(*r.loop.log, r.log_context(), "base_y", y0, 2.0);
@@ -212,19 +214,22 @@ struct PushCase {
   const char* amp;  // N
   double k_ext;
   double slack;     // s: how much later than the proposed estimator's the recovery may be
-  const char* start = "5";  // s
+  double offset = 0.0;  // s after 5 s
 };
 
 class CompensatedPush : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(CompensatedPush, IsRecoveredAsSoon) {
-  const auto [axis, amp, k_ext, slack, start] = GetParam();
-  const std::string push = std::string("force:") + axis + ":pulse:amp=" + amp + ":start=" + start + ":duration=0.1";
+  const auto [axis, amp, k_ext, slack, offset] = GetParam();
+  // At 5 s: these recoveries are measured at the gait's state there (moved whole cycles earlier, the
+  // 70 N ones fall), so the sanitizers shorten only the tail after them.
+  const double start = 5.0 + offset;
+  const std::string push = std::string("force:") + axis + ":pulse:amp=" + amp + ":start=" + std::to_string(start) + ":duration=0.1";
   double recovery[2];
   for (int i = 0; i < 2; ++i) {
-    const WalkResult r = Compensated(i ? "lowlag" : "proposed", 9.0, push, k_ext);
+    const WalkResult r = Compensated(i ? "lowlag" : "proposed", start + test::TestDuration(4.0, 3.0), push, k_ext);
     ASSERT_FALSE(r.summary.fell) << r.summary.reason;
-    recovery[i] = AnalyzePush(*r.loop.log, r.log_context(), axis, std::stod(start), 0.1, axis == 'x' ? 0.05 : 0.0).recovery_s;
+    recovery[i] = AnalyzePush(*r.loop.log, r.log_context(), axis, start, 0.1, axis == 'x' ? 0.05 : 0.0).recovery_s;
   }
   std::printf("%s, compensated (k_ext %g): recovered after %.3f s (proposed), %.3f s (lowlag)\n", push.c_str(), k_ext,
               recovery[0], recovery[1]);
@@ -243,12 +248,12 @@ TEST_P(CompensatedPush, IsRecoveredAsSoon) {
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
                          ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
                                            PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0},
-                                           PushCase{'x', "40", 1.0, 0.2}, PushCase{'x', "-40", 1.0, 0.2, "5.1"},
-                                           PushCase{'x', "50", 1.0, 0.2, "5.1"}, PushCase{'x', "-50", 1.0, 0.2, "5.2"},
+                                           PushCase{'x', "40", 1.0, 0.2}, PushCase{'x', "-40", 1.0, 0.2, 0.1},
+                                           PushCase{'x', "50", 1.0, 0.2, 0.1}, PushCase{'x', "-50", 1.0, 0.2, 0.2},
                                            PushCase{'y', "50", 1.0, 0.2}, PushCase{'y', "60", 1.0, 0.2},
-                                           PushCase{'y', "-40", 1.0, 0.2, "5.1"}, PushCase{'y', "-50", 1.0, 0.2, "5.2"},
+                                           PushCase{'y', "-40", 1.0, 0.2, 0.1}, PushCase{'y', "-50", 1.0, 0.2, 0.2},
                                            PushCase{'x', "-70", 1.0, 0.2}, PushCase{'y', "70", 1.0, 0.2},
-                                           PushCase{'y', "-70", 1.0, 0.2, "5.2"}));
+                                           PushCase{'y', "-70", 1.0, 0.2, 0.2}));
 
 }  // namespace
 }  // namespace braver

@@ -13,6 +13,7 @@
 #include "diagrams/observer_comparison.h"
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -34,7 +35,7 @@ void Print(const char* what, const WalkSummary& s) {
 }
 
 TEST(WalkLoopMujoco, WalksAtFiveCentimetresPerSecondForThirtySeconds) {
-  const WalkResult r = RunWalk(OnMujoco(0.05, 30.0));
+  const WalkResult r = RunWalk(OnMujoco(0.05, test::TestDuration(30.0, 10.0)));  // sanitizers: shorter
   const WalkSummary& s = r.summary;
   Print("0.05 m/s, 30 s", s);
   EXPECT_EQ(s.engine, "mujoco");
@@ -49,7 +50,7 @@ TEST(WalkLoopMujoco, WalksAtFiveCentimetresPerSecondForThirtySeconds) {
 }
 
 TEST(WalkLoopMujoco, SteppingInPlaceDriftsLittle) {
-  const WalkResult r = RunWalk(OnMujoco(0.0, 30.0));
+  const WalkResult r = RunWalk(OnMujoco(0.0, test::TestDuration(30.0, 10.0)));
   Print("in place, 30 s", r.summary);
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_LE(r.summary.drift_x_m, 0.25);
@@ -57,14 +58,14 @@ TEST(WalkLoopMujoco, SteppingInPlaceDriftsLittle) {
 }
 
 TEST(WalkLoopMujoco, WalksAtThirtyCentimetresPerSecond) {
-  const WalkResult r = RunWalk(OnMujoco(0.3, 20.0));
+  const WalkResult r = RunWalk(OnMujoco(0.3, test::TestDuration(20.0, 8.0)));
   Print("0.3 m/s, 20 s", r.summary);
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_NEAR(r.summary.mean_speed_x, 0.3, 0.05);
 }
 
 TEST(WalkLoopMujoco, ConstantLateralForceOfTenNewtons) {
-  const WalkResult r = RunWalk(OnMujoco(0.05, 20.0, {"force:y:step:amp=10"}));
+  const WalkResult r = RunWalk(OnMujoco(0.05, test::TestDuration(20.0, 8.0), {"force:y:step:amp=10"}));
   Print("10 N lateral, 20 s", r.summary);
   EXPECT_FALSE(r.summary.fell) << r.summary.reason;
 }
@@ -79,10 +80,13 @@ class PushMujoco : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(PushMujoco, RecoversWithinTheHardwareTime) {
   const auto [axis, amp, min_peak] = GetParam();
-  const WalkResult r = RunWalk(
-      OnMujoco(0.05, 10.0, {std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) + ":start=5:duration=0.1"}));
+  // At 5 s of a 10 s walk (sanitizers: whole gait cycles earlier, 3 s before the end; walk_loop_test.cc).
+  const double start = test::TestEventTime(5.0, 0.4, 2.0);
+  const WalkResult r = RunWalk(OnMujoco(0.05, start + test::TestDuration(5.0, 3.0),
+                                        {std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) + ":start=" +
+                                         std::to_string(start) + ":duration=0.1"}));
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
-  const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, 5.0, 0.1, axis == 'x' ? 0.05 : 0.0);
+  const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, start, 0.1, axis == 'x' ? 0.05 : 0.0);
   std::printf("MuJoCo push %c %.0f N: peak dv %.3f m/s, recovered after %.3f s\n", axis, amp, p.peak_dv, p.recovery_s);
   EXPECT_GE(p.peak_dv, min_peak);
   EXPECT_GE(p.recovery_s, 0.0);
@@ -120,7 +124,7 @@ class SineMujoco : public ::testing::TestWithParam<SineCase> {};
 
 TEST_P(SineMujoco, ProposedEstimateIsTheMovingAverageOfTheTruth) {
   const SineCase& c = GetParam();
-  const WalkResult r = RunWalk(OnMujoco(0.05, 12.0, {c.disturbance}));
+  const WalkResult r = RunWalk(OnMujoco(0.05, test::TestDuration(12.0, 6.0), {c.disturbance}));
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   const std::string proposed = ObserverColumn(c.column, "proposed");
   const double to_maf = LogRmseToMovingAverage(*r.loop.log, r.log_context(), proposed, c.truth, 200, 2.0);

@@ -88,11 +88,15 @@ class Push : public ::testing::TestWithParam<PushCase> {};
 
 TEST_P(Push, RecoversWithinTheHardwareTime) {
   const auto [axis, amp, min_peak] = GetParam();
-  WalkOptions o = Options(0.05, 10.0);
-  o.disturbances = DisturbanceSpec::ParseAll({std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) + ":start=5:duration=0.1"});
+  // At 5 s, 5 s before the end (sanitizers: whole gait cycles earlier, and 3 s before the end: a
+  // 1.8 s recovery and its 1 s hold after the 0.1 s push).
+  const double start = test::TestEventTime(5.0, 0.4, 2.0);
+  WalkOptions o = Options(0.05, start + test::TestDuration(5.0, 3.0));
+  o.disturbances = DisturbanceSpec::ParseAll({std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) +
+                                              ":start=" + std::to_string(start) + ":duration=0.1"});
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
-  const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, 5.0, 0.1, axis == 'x' ? 0.05 : 0.0);
+  const PushRecovery p = AnalyzePush(*r.loop.log, r.log_context(), axis, start, 0.1, axis == 'x' ? 0.05 : 0.0);
   RecordProperty("peak_dv", std::to_string(p.peak_dv));
   RecordProperty("recovery_s", std::to_string(p.recovery_s));
   std::printf("push %c %.0f N: peak dv %.3f m/s, recovered after %.3f s\n", axis, amp, p.peak_dv, p.recovery_s);
@@ -113,8 +117,8 @@ TEST_P(PushAtEveryPhase, IsRecoveredWithinTheHardwareTime) {
   const auto [axis, amp, min_peak] = GetParam();
   const double command = axis == 'x' ? 0.05 : 0.0;
   for (int k = 0; k < 8; ++k) {
-    const double start = 5.0 + 0.05 * k;
-    WalkOptions o = Options(0.05, start + 4.0);
+    const double start = test::TestEventTime(5.0, 0.4, 2.0) + 0.05 * k;  // sanitizers: earlier, the same phases
+    WalkOptions o = Options(0.05, start + test::TestDuration(4.0, 3.0));
     o.disturbances = DisturbanceSpec::ParseAll({std::string("force:") + axis + ":pulse:amp=" + std::to_string(amp) +
                                                 ":start=" + std::to_string(start) + ":duration=0.1"});
     const WalkResult r = RunWalk(o);

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_run.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -30,13 +32,16 @@ WalkResult WalkProfile(const char* profile) {
 
 class RangeEnd : public ::testing::TestWithParam<double> {};
 
+// The command is limited to 0.3 m/s^2 (1.1 m/s at ~3.7 s): the speed is judged from 5 s on.
 TEST_P(RangeEnd, WalksTwentySecondsFromAStepCommand) {
   WalkOptions o;
   o.speed = GetParam();
-  o.duration_s = 20.0;
+  o.duration_s = test::TestDuration(20.0, 9.0);  // sanitizers: shorter
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason << " at " << r.summary.fall_time_s << " s";
-  EXPECT_NEAR(r.summary.mean_speed_x, o.speed, 0.06);
+  std::printf("step command %.2f m/s: mean speed %.3f m/s over the walk, %.3f m/s from 5 s\n", o.speed,
+              r.summary.mean_speed_x, MeanVx(r, 5.0, o.duration_s - 0.1));
+  EXPECT_NEAR(MeanVx(r, 5.0, o.duration_s - 0.1), o.speed, 0.06);
   EXPECT_LE(r.summary.max_abs_pitch, 0.2);
   EXPECT_EQ(r.summary.qp_failures, 0);
 }

@@ -15,6 +15,7 @@
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
+#include "tests/test_time.h"
 
 namespace braver {
 namespace {
@@ -47,7 +48,7 @@ class StartUnderLoad : public ::testing::TestWithParam<StartCase> {};
 
 TEST_P(StartUnderLoad, StartsAndWalksSixSeconds) {
   const StartCase& c = GetParam();
-  const WalkResult r = RunWalk(StartOptions(c, 6.0));
+  const WalkResult r = RunWalk(StartOptions(c, test::TestDuration(6.0, 4.0)));  // sanitizers: shorter
   const WalkSummary& s = r.summary;
   ASSERT_FALSE(s.fell) << s.reason << " at " << s.fall_time_s << " s";
   // It walks at the command (an uncompensated load leaves a speed error that the foot
