@@ -32,7 +32,7 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
   }
   if (root.IsNull()) return;
   if (!root.IsMap()) throw InputError(source + ": the controller configuration is a YAML map");
-  Params top(root, source, {"gait", "foot_placement", "swing_lead", "ground", "trunk", "tasks", "torque_qp", "joint_feedback"});
+  Params top(root, source, {"gait", "foot_placement", "swing_lead", "ground", "trunk", "tasks", "torque_qp", "joint_feedback", "slip"});
   c->period_s = top.GetDouble("period_s", c->period_s);
   c->swing_height = top.GetDouble("swing_height", c->swing_height);
   c->command_limit.accel = top.GetDouble("command_accel", c->command_limit.accel);
@@ -49,6 +49,7 @@ void LoadControllerConfigText(const std::string& text, const std::string& source
       {"tasks", [c](const Params& p) { ReadParams(p, &c->tasks); }},
       {"torque_qp", [c](const Params& p) { ReadParams(p, &c->torque_qp); }},
       {"joint_feedback", [c](const Params& p) { ReadParams(p, &c->joint_feedback); }},
+      {"slip", [c](const Params& p) { ReadParams(p, &c->slip); }},
   };
   for (const auto& [key, read] : sections) {
     const Params p = Section(root, key, source);

@@ -13,6 +13,7 @@
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/robot_model_block.h"
+#include "systems/controllers/slip_detector.h"
 #include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
@@ -52,6 +53,7 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   auto& tqp = b.Add<TorqueQp>("torque_qp", c.torque_qp, T, solver);
   Vector6d limits = model.effort_limits().tail<6>();
   auto& fb = b.Add<JointFeedback>("joint_feedback", c.joint_feedback, limits, T);
+  auto& slip = b.Add<SlipDetector>("slip_detector", c.slip, T);
 
   b.Connect(rm.model(), place.model());
   b.Connect(rm.model(), gait.model());
@@ -79,6 +81,9 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.Connect(tqp.command(), fb.command());
   b.Connect(kin.reference(), fb.reference());
   b.Connect(gait.gait(), fb.gait());
+  b.Connect(rm.model(), slip.model());
+  b.Connect(gait.gait(), slip.gait());
+  b.Connect(slip.level(), place.slip());
 
   b.ExportInput(rm.state(), "state");
   b.ExportInput(fb.state(), "state");

@@ -29,6 +29,7 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
   min_width: 0.05          # m, feet never closer than this to the CoM laterally
   max_width: 0.30          # m
+  max_width_slip: 0.135    # m, max_width once a stance foot slipped (slip: below)
   max_step: 0.20           # m, forward/backward from the predicted CoM (leg reach)
   freeze_after: 0.85       # fraction of the swing after which the target is held
   foot_radius: 0.022       # m
@@ -96,3 +97,11 @@ joint_feedback:            # eqs. 30-31 (systems/controllers/joint_feedback.h)
   chatter_kd_stance_scale: 0.35  # the stance kd's factor once chattering
   chatter_scale_2: 0.2     # the swing gains' factor when the chatter persists (3 ticks of delay)
   chatter_persist_s: 0.03  # s above the threshold that makes it persistent
+
+slip:                      # a sliding stance foot narrows the steps (systems/controllers/slip_detector.h)
+  speed: 0.1               # m/s, single-support stance-foot speed that counts as slipping (0: off)
+  vertical_speed: 0.05     # m/s, and slower than this vertically (sliding, not a foot bouncing off)
+  settle: 0.1              # fraction of the stance at each end not watched (touch-down, lift-off)
+  persist_s: 0.01          # s of uninterrupted slipping that latch it
+  arm_s: 0.4               # s of walking watched: the first gait cycle (a push's recovery step may slide on any ground)
+  ramp_s: 0                # s, the level's ramp to 1 (0: a step; foot_placement: max_width -> max_width_slip)

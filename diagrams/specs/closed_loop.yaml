@@ -21,6 +21,7 @@ systems:
         - {name: kin_wbc, type: KinWBC, max_step: 0.3}        # eq. 31's references
         - {name: torque_qp, type: TorqueQP, solver: dense}    # eq. 29
         - {name: joint_feedback, type: JointFeedback}         # eqs. 30-31
+        - {name: slip_detector, type: SlipDetector}           # a sliding stance foot narrows the steps
       connections:
         - robot_model.model -> gait_scheduler.model
         - command_limit.out -> foot_placement.command
@@ -50,6 +51,9 @@ systems:
         - torque_qp.command -> joint_feedback.command
         - kin_wbc.reference -> joint_feedback.reference
         - gait_scheduler.gait -> joint_feedback.gait
+        - robot_model.model -> slip_detector.model
+        - gait_scheduler.gait -> slip_detector.gait
+        - slip_detector.level -> foot_placement.slip
       exports:
         inputs:
           state: [robot_model.state, joint_feedback.state]

@@ -8,6 +8,7 @@
 #include "systems/controllers/gait_scheduler.h"
 #include "systems/controllers/ground_estimator.h"
 #include "systems/controllers/joint_feedback.h"
+#include "systems/controllers/slip_detector.h"
 #include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
 #include "systems/controllers/trunk_planner.h"
@@ -28,6 +29,7 @@ struct ControllerConfig {
   double kinwbc_max_step = 0.3;  // rad, clamp of KinWBC's position correction
   TorqueQpConfig torque_qp;
   JointFeedbackConfig joint_feedback;
+  SlipDetectorConfig slip;       // stance-foot slip latches the slippery-ground gains
 };
 
 }  // namespace braver

@@ -56,6 +56,7 @@ void CheckControllerConfig(const ControllerConfig& c, double base_step_s) {
   Construct("section 'gait': ", [&] { GaitScheduler("gait", c.gait, T); });
   Construct("section 'foot_placement': ", [&] { FootPlacement("foot_placement", c.foot_placement, T); });
   Construct("section 'ground': ", [&] { GroundEstimator("ground", c.ground, T); });
+  Construct("section 'slip': ", [&] { SlipDetector("slip", c.slip, T); });
   Construct("section 'trunk': ", [&] { TrunkPlanner("trunk", c.trunk, T); });
   Construct("swing_height: ", [&] { SwingTrajectory("swing", c.swing_height, T); });
   Construct("", [&] { CommandRateLimiter("command_limit", c.command_limit, T); });

@@ -27,7 +27,7 @@ void ReadParams(const Params& p, CommandLimitConfig* c) {
 
 void ReadParams(const Params& p, FootPlacementConfig* c) {
   for (auto [k, v] : {std::pair{"k_v", &c->k_v}, {"k_i", &c->k_i}, {"max_integral", &c->max_integral}, {"integral_band", &c->integral_band},
-                      {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width},
+                      {"lateral_offset", &c->lateral_offset}, {"min_width", &c->min_width}, {"max_width", &c->max_width}, {"max_width_slip", &c->max_width_slip},
                       {"max_step", &c->max_step}, {"freeze_after", &c->freeze_after}, {"foot_radius", &c->foot_radius},
                       {"touchdown_z", &c->touchdown_z}, {"k_y", &c->k_y}, {"k_ext", &c->k_ext}, {"ext_tau", &c->ext_tau},
                       {"ext_transient", &c->ext_transient}, {"ext_shift_max", &c->ext_shift_max}}) {
@@ -92,6 +92,13 @@ void ReadParams(const Params& p, JointFeedbackConfig* c) {
                       {"chatter_arm_s", &c->chatter_arm_s},
                       {"chatter_kd_stance_scale", &c->chatter_kd_stance_scale}, {"chatter_scale_2", &c->chatter_scale_2},
                       {"chatter_persist_s", &c->chatter_persist_s}}) {
+    Num(p, k, v);
+  }
+}
+
+void ReadParams(const Params& p, SlipDetectorConfig* c) {
+  for (auto [k, v] : {std::pair{"speed", &c->speed}, {"vertical_speed", &c->vertical_speed}, {"settle", &c->settle}, {"persist_s", &c->persist_s}, {"arm_s", &c->arm_s},
+                      {"ramp_s", &c->ramp_s}}) {
     Num(p, k, v);
   }
 }

@@ -17,5 +17,6 @@ void ReadParams(const Params& p, GroundEstimatorConfig* c);
 void ReadParams(const Params& p, TaskGains* c);
 void ReadParams(const Params& p, TorqueQpConfig* c);
 void ReadParams(const Params& p, JointFeedbackConfig* c);
+void ReadParams(const Params& p, SlipDetectorConfig* c);
 
 }  // namespace braver

@@ -24,6 +24,9 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
     throw InputError("foot placement: ext_shift_max must be in [0, 1] m (the transient's largest equilibrium shift), got " +
                      std::to_string(c.ext_shift_max));
   }
+  if (!(c.max_width_slip > c.min_width && c.max_width_slip <= c.max_width)) {
+    throw InputError("foot placement: max_width_slip must be in (min_width, max_width] m, got " + std::to_string(c.max_width_slip));
+  }
   if (!(c.k_y >= 0.0 && c.k_y < 1.0)) throw InputError("foot placement: k_y must be in [0, 1) s, got " + std::to_string(c.k_y));
   DeclarePeriod(period_s);
   model_ = DeclareInput<ModelView>("model");
@@ -31,8 +34,9 @@ FootPlacement::FootPlacement(std::string name, const FootPlacementConfig& c, dou
   command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
   w_ext_ = DeclareInput<Eigen::Matrix<double, 6, 1>>("external_wrench", "N, N m", Eigen::Matrix<double, 6, 1>::Zero());
   ground_ = DeclareInput<GroundPlane>("ground", "m", GroundPlane{});
+  slip_ = DeclareInput<double>("slip", "", 0.0);
   targets_ = DeclareOutput<FootTargets>("targets", "m", &FootPlacement::CalcTargets,
-                                        {model_.index, gait_.index, command_.index, w_ext_.index, ground_.index});
+                                        {model_.index, gait_.index, command_.index, w_ext_.index, ground_.index, slip_.index});
   memory_ = DeclareState<Memory>("memory", Memory{});
 }
 
@@ -58,6 +62,8 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
   const double mass = m.total_mass(), omega0 = std::sqrt(m.gravity() / std::max(c.z(), 0.05));  // kg, 1/s
   const double tau_t = config_.ext_transient;
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
+  const double s_slip = std::isfinite(ctx.input(slip_)) ? std::clamp(ctx.input(slip_), 0.0, 1.0) : 0.0;
+  const double max_width = s_slip > 0.0 ? config_.max_width + s_slip * (config_.max_width_slip - config_.max_width) : config_.max_width;
   *out = mem.targets;
   for (int i = 0; i < kNumLegs; ++i) {
     if (g.stance[i] || !mem.initialized) {
@@ -98,7 +104,7 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
       lat = side * config_.lateral_offset + config_.k_y * (td(1) - side * v_star - vd.head<2>().dot(left)) +
             config_.k_i * mem.integral.dot(left);
     }
-    lat = side * std::clamp(side * lat, config_.min_width, config_.max_width);
+    lat = side * std::clamp(side * lat, config_.min_width, max_width);
     const Eigen::Vector2d p = c_td + lat_td * left + fwd * heading + lat * left + shift;
     const double rise = ctx.input(ground_).Rise(p.x(), p.y());
     out->touchdown[i] << p.x(), p.y(), config_.foot_radius + config_.touchdown_z + (std::isfinite(rise) ? rise : 0.0);

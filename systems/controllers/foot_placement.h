@@ -94,14 +94,25 @@
 // 61; a rate limit of 0.5, 1, 2 m/s on the force's part of the target, unclipped: 1, 1, 5 of the
 // six still fell.
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
-// offset to [min_width, max_width] outward of the CoM so that the feet never cross. The target
+// offset to [min_width, max_width] outward of the CoM so that the feet never cross.
+// Slippery ground (the slip level s > 0 of SlipDetector: a stance foot slid): the lateral clamp
+// is max_width + s (max_width_slip - max_width). A point foot's force points from the foot to the
+// CoM, so a foot landing d beside the CoM asks a friction of about d / h (h ~ 0.37 m, the CoM over
+// the contact) of the ground; 0.135 m asks ~0.36. The first step from the initial stance falls
+// sideways (0.6 m/s towards the swing side) and the foot placement catches it up to 0.35 m out,
+// which asked ~0.75 and slid that foot on friction 0.5 (tipping the walk at 0.8-1.1 s). Measured
+// 2026-12-15 (20 s `run walk` at 0.05 and 0.3 m/s on the true, estimated and Mahony state): with
+// 0.135 m friction 0.45-0.7 walk; 0.15 m left 0.45 and 0.55 falling on the Mahony attitude at
+// 0.05 m/s, 0.12 m fell at 0.3 m/s (3-5 s), 0.10 m at 2 s. s = 0: max_width as it is, the walk bit
+// for bit the one without the detector. The target
 // is frozen after `freeze_after` of the swing. Touch-down height: the foot sphere centre at
 // foot_radius + touchdown_z + rise(p_td), rise the height of the ground the stance feet measure
 // (input `ground`, GroundEstimator) at the target over the initial stance (0 when unconnected).
 //
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (v_d: vx, vy in world, m/s;
 //        third entry unused), external_wrench Vector<6> (W_ext, N and N m, world; default 0),
-//        ground GroundPlane (default flat),
+//        ground GroundPlane (default flat), slip double (the slip level s in [0, 1] of
+//        SlipDetector, default 0: see below),
 //        output targets FootTargets (liftoff and touchdown per leg, world).
 // State: the lift-off position of each leg, the last targets, e_i, the low-passed error and f_lp.
 #include <string>
@@ -122,6 +133,7 @@ struct FootPlacementConfig {
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)
   double max_width = 0.30;      // m
+  double max_width_slip = 0.135;  // m, max_width once the slip level s is 1 (slip_detector.h)
   double max_step = 0.20;       // m, largest forward/backward distance from the predicted CoM
   double freeze_after = 0.85;   // fraction of the swing after which the target is held
   double foot_radius = 0.022;   // m, foot sphere radius (the sphere centre is the foot point)
@@ -143,6 +155,7 @@ class FootPlacement final : public System {
   InputPort<Eigen::Vector3d> command() const { return command_; }
   InputPort<Eigen::Matrix<double, 6, 1>> external_wrench() const { return w_ext_; }
   InputPort<GroundPlane> ground() const { return ground_; }
+  InputPort<double> slip() const { return slip_; }
   OutputPort<FootTargets> targets() const { return targets_; }
   void Update(Context& ctx) const override;
 
@@ -175,6 +188,7 @@ class FootPlacement final : public System {
   InputPort<Eigen::Vector3d> command_;
   InputPort<Eigen::Matrix<double, 6, 1>> w_ext_;
   InputPort<GroundPlane> ground_;
+  InputPort<double> slip_;
   OutputPort<FootTargets> targets_;
   StateIndex<Memory> memory_;
 };

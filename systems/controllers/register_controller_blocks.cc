@@ -11,6 +11,7 @@
 #include "systems/controllers/joint_feedback.h"
 #include "systems/controllers/kin_wbc.h"
 #include "systems/controllers/robot_model_block.h"
+#include "systems/controllers/slip_detector.h"
 #include "systems/controllers/swing_trajectory.h"
 #include "systems/controllers/torque_qp.h"
 #include "systems/controllers/trunk_planner.h"
@@ -53,6 +54,10 @@ void RegisterControllerBlocks(BlockRegistry& r) {
   r.Register("GroundEstimator", "the ground plane under the robot from the stance feet's footholds (ridge fit)",
              WithConfig<GroundEstimatorConfig>([](const std::string& n, const Params& p, const GroundEstimatorConfig& c) {
                return std::make_unique<GroundEstimator>(n, c, Period(p));
+             }));
+  r.Register("SlipDetector", "a sliding stance foot in the first steps latches the slippery-ground level (narrower steps)",
+             WithConfig<SlipDetectorConfig>([](const std::string& n, const Params& p, const SlipDetectorConfig& c) {
+               return std::make_unique<SlipDetector>(n, c, Period(p));
              }));
   r.Register("SwingTrajectory", "quintic swing-foot reference from lift-off to touch-down",
              [](const std::string& name, const Params& p) -> std::unique_ptr<System> {

@@ -42,6 +42,7 @@ struct Harness {
   Vector3d command = Vector3d::Zero();
   Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  // W_ext
   GroundPlane ground;  // flat, no rise
+  double slip = 0.0;   // the slip level s (SlipDetector)
   std::unique_ptr<Diagram> diagram;
   std::unique_ptr<Simulator> sim;
   FootPlacement* fp = nullptr;
@@ -55,9 +56,11 @@ struct Harness {
     auto& cs = b.Add<ValueSource<Vector3d>>("command", &command);
     auto& ws = b.Add<ValueSource<Eigen::Matrix<double, 6, 1>>>("wrench", &wrench);
     auto& gr = b.Add<ValueSource<GroundPlane>>("ground", &ground);
+    auto& ss = b.Add<ValueSource<double>>("slip", &slip);
     auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
     fp = &b.Add<FootPlacement>("placement", c, kPeriod);
     b.Connect(gr.y(), fp->ground());
+    b.Connect(ss.y(), fp->slip());
     b.Connect(xs.y(), rm.state());
     b.Connect(rm.model(), fp->model());
     b.Connect(gs.y(), fp->gait());
@@ -199,6 +202,37 @@ TEST(FootPlacement, StepsAreClamped) {
       EXPECT_NEAR(d.dot(heading), k.fwd, 1e-12) << k.vel.transpose() << " yaw " << yaw;
       EXPECT_NEAR(d.dot(left), k.lat, 1e-12) << k.vel.transpose() << " yaw " << yaw;
     }
+  }
+}
+
+// Slippery ground: the lateral clamp is max_width + s (max_width_slip - max_width) for the slip
+// level s; a step inside both clamps does not move, and s = 0 is the walk without it.
+TEST(FootPlacement, SlipLevelNarrowsTheLateralClamp) {
+  FootPlacementConfig c = ConstantVelocity();
+  c.max_width = 0.30;
+  c.max_width_slip = 0.15;
+  for (const double s : {0.0, 0.4, 1.0}) {
+    for (const auto& [vy, expected] : {std::pair{-3.0, -(0.30 + s * (0.15 - 0.30))}, {0.0, -c.lateral_offset}}) {
+      Harness h(c);
+      h.slip = s;
+      const Vector3d vel(0.0, vy, 0.0);
+      h.state = Translating(vel);
+      h.Step();
+      h.Swing(kRight, 0.4);
+      const FootTargets& t = h.Step();
+      const double c_td = h.model.com_position().y() + vy * 0.6 * 0.18;
+      EXPECT_NEAR(t.touchdown[kRight].y() - c_td, expected, 1e-12) << "s " << s << " vy " << vy;
+    }
+  }
+  // Out-of-range and non-finite levels: clamped to [0, 1], NaN as 0.
+  for (const auto& [s, width] : {std::pair{5.0, 0.15}, {-1.0, 0.30}, {std::nan(""), 0.30}}) {
+    Harness h(c);
+    h.slip = s;
+    h.state = Translating(Vector3d(0.0, -3.0, 0.0));
+    h.Step();
+    h.Swing(kRight, 0.4);
+    const FootTargets& t = h.Step();
+    EXPECT_NEAR(t.touchdown[kRight].y() - (h.model.com_position().y() - 3.0 * 0.6 * 0.18), -width, 1e-12) << s;
   }
 }
 
@@ -427,6 +461,11 @@ TEST(FootPlacement, BadParametersThrow) {
   c.ext_transient = -0.01;
   EXPECT_THROW(make(c), InputError);
   c.ext_transient = std::nan("");
+  EXPECT_THROW(make(c), InputError);
+  c = {};
+  c.max_width_slip = 0.04;  // <= min_width
+  EXPECT_THROW(make(c), InputError);
+  c.max_width_slip = 0.35;  // > max_width
   EXPECT_THROW(make(c), InputError);
   c = {};
   c.ext_shift_max = -0.01;

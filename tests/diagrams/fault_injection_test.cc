@@ -2,10 +2,10 @@
 // diagrams/sweeps/robustness.yaml at 0.05 m/s, on the true and on the estimated state, walks
 // (shortened to 5 s, the faults' windows inside it) and never sends a non-finite or out-of-limit
 // torque (checked on the log), except the rows the controller does not survive yet, whose
-// mechanism is checked instead (KnownLimits: friction 0.5 on the estimated state and 0.35 at the
-// first steps); the class beyond the matrix's rows (FaultClass: slopes of 5 deg in each
-// direction); the delay's mechanism (the joint feedback's chatter guard off: 2
-// ticks fall); a 2-tick actuator delay shifts the applied torques by exactly two samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
+// mechanism is checked instead (KnownLimits: friction 0.35 at the first steps); the class beyond
+// the matrix's rows (FaultClass: slopes of 5 deg in each direction, friction 0.45-0.6); the slip
+// detector's mechanism (off: friction 0.5 on the estimated state falls; on the nominal ground it
+// never acts); the delay's mechanism (the joint feedback's chatter guard off: 2 ticks fall); a 2-tick actuator delay shifts the applied torques by exactly two samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
 // the slope's normal and m g sin(s) up the slope; the controller keeps the nominal model.
 #include <gtest/gtest.h>
 
@@ -91,12 +91,6 @@ TEST_P(SingleFault, WalksAtFiveCentimetresPerSecondWithFiniteTorquesWithinLimits
   const Fault fault = SingleFaults()[std::get<0>(GetParam())];
   std::string what;
   const WalkResult r = RunFault(fault, std::get<1>(GetParam()), test::TestDuration(5.0, 3.0), &what);
-  // Known limits (measured in robustness.yaml): friction 0.5 on the estimated state slips at
-  // 0.86 s. When it walks, make it a survivor.
-  if (std::get<1>(GetParam()) && fault.name == "friction_0_5") {
-    EXPECT_TRUE(r.summary.fell) << what << " walks now: make it a survivor";
-    return;
-  }
   EXPECT_FALSE(r.summary.fell) << what << ": " << r.summary.reason;
   EXPECT_FALSE(r.summary.diverged) << what << ": " << r.summary.reason;
   EXPECT_EQ(r.summary.qp_failures, 0) << what;
@@ -111,8 +105,11 @@ INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Rang
 
 // The class beyond the matrix's rows at 0.05 m/s on both states (4 s each): slopes of 5 deg up,
 // down, left and right (measured 2026-12-15 with 20 s runs of `run walk`: they walk at 0.05 and
-// 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude). 3 ticks of delay
-// are not in the class yet: 0.3 m/s walks (ThreeTickDelay... below), 0.05 m/s falls.
+// 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude); friction 0.6 with
+// the Mahony attitude (fell at 1.18 s before the slip detector), 0.55 and 0.45 (0.45-0.7 walk 20 s
+// at both speeds on every state since the slip detector). 3 ticks of delay are not in the class
+// yet: 0.3 m/s walks (ThreeTickDelay... below), 0.05 m/s falls; friction 0.4 and below falls
+// (KnownLimitsLowFriction).
 class FaultClass : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 std::vector<Fault> ClassFaults() {
@@ -121,6 +118,9 @@ std::vector<Fault> ClassFaults() {
       {"slope_down_5", [](WalkOptions* o) { Terrain::ParseSlope("down:5", &o->plant.terrain); }},
       {"slope_left_5", [](WalkOptions* o) { Terrain::ParseSlope("left:5", &o->plant.terrain); }},
       {"slope_right_5", [](WalkOptions* o) { Terrain::ParseSlope("right:5", &o->plant.terrain); }},
+      {"friction_0_45", [](WalkOptions* o) { o->plant.contact.friction = 0.45; }},
+      {"friction_0_55", [](WalkOptions* o) { o->plant.contact.friction = 0.55; }},
+      {"friction_0_6_mahony", [](WalkOptions* o) { o->plant.contact.friction = 0.6; o->attitude = "mahony"; }},
   };
 }
 
@@ -200,25 +200,56 @@ TEST(FaultInjection, TwoTickDelayFallsWithoutTheChatterGuard) {
   ExpectTorquesFiniteAndWithinLimits(delayed, o, "delay 2, no guard");
 }
 
-// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): friction 0.35 slips
-// at the first lift-off on either state (the CoM stands ~0.15 m beside the stance foot: a point
-// foot's force then needs friction ~0.15 / 0.38 = 0.39), and friction 0.5 on the estimated state
-// slips at the first steps (0.94 s). When the controller survives these, move them to SingleFaults().
+// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): friction 0.35 (and
+// 0.4) slips at the first lift-off on either state (the CoM stands ~0.15 m beside the stance
+// foot: a point foot's force then needs friction ~0.15 / 0.37 = 0.4), before any step can be
+// narrowed. When the controller survives these, move them to SingleFaults().
 TEST(FaultInjection, KnownLimitsLowFriction) {
   for (bool estimated : {false, true}) {
     WalkOptions f = Walk(2.0);
     f.plant.contact.friction = 0.35;
     f.estimated_state = estimated;
     const WalkResult r = RunWalk(f);
-    EXPECT_TRUE(r.summary.fell) << estimated;
+    EXPECT_TRUE(r.summary.fell) << "friction 0.35 walks now (" << estimated << "): make it a survivor";
     ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.35");
   }
-  WalkOptions f = Walk(2.0);
-  f.plant.contact.friction = 0.5;
-  f.estimated_state = true;
-  const WalkResult r = RunWalk(f);
-  EXPECT_TRUE(r.summary.fell) << "friction 0.5 (estimated state) walks now: make it a survivor";
-  ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.5 (estimated state)");
+}
+
+// The slip detector's mechanism (slip_detector.h): friction 0.5 on the estimated state slides the
+// stance foot from the first lift-off (0.33 s); without the detector the first step's catch lands
+// the foot up to 0.35 m beside the CoM and the walk falls within 1.5 s (measured 0.98 s), with it
+// the lateral clamp narrows to max_width_slip and the walk goes on (4 s). On the nominal ground it
+// never latches: the walk with it equals the one without it to the last bit.
+TEST(FaultInjection, SlipDetectorWalksFrictionHalfOnTheEstimatedStateAndLeavesTheNominalWalkAlone) {
+  WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
+  o.plant.contact.friction = 0.5;
+  o.estimated_state = true;
+  const WalkResult r = RunWalk(o);
+  ASSERT_FALSE(r.summary.fell) << r.summary.reason;
+  EXPECT_FALSE(r.summary.diverged) << r.summary.reason;
+  EXPECT_EQ(r.summary.qp_failures, 0);
+  ExpectTorquesFiniteAndWithinLimits(r, o, "friction 0.5, estimated");
+  WalkOptions off = o;
+  off.controller.slip.speed = 0.0;
+  off.duration_s = 2.0;
+  const WalkResult ro = RunWalk(off);
+  EXPECT_TRUE(ro.summary.fell || ro.summary.diverged) << "friction 0.5 walks without the detector";
+  EXPECT_LT(ro.summary.duration_s, 1.5);
+  ExpectTorquesFiniteAndWithinLimits(ro, off, "friction 0.5, estimated, no detector");
+  std::printf("[ measured ] friction 0.5, estimated: max |roll| %.4f, |pitch| %.4f rad; without the slip detector: fell at %.3f s\n",
+              r.summary.max_abs_roll, r.summary.max_abs_pitch, ro.summary.duration_s);
+  for (const bool estimated : {false, true}) {
+    WalkOptions n = Walk(3.0);
+    n.estimated_state = estimated;
+    WalkOptions n_off = n;
+    n_off.controller.slip.speed = 0.0;
+    const WalkResult a = RunWalk(n), b = RunWalk(n_off);
+    const FaultSummary fa = SummarizeFaults(a.loop, a.log_context(), Terrain(n.plant.terrain), 1.0);
+    const FaultSummary fb = SummarizeFaults(b.loop, b.log_context(), Terrain(n.plant.terrain), 1.0);
+    EXPECT_EQ(fa.max_torque_ratio, fb.max_torque_ratio) << "the detector latched on the nominal ground " << estimated;
+    EXPECT_EQ(a.summary.max_abs_roll, b.summary.max_abs_roll) << estimated;
+    EXPECT_EQ(a.summary.drift_x_m, b.summary.drift_x_m) << estimated;
+  }
 }
 
 // tau_applied_k = tau_(k-2) (the log's rows are the 2 ms controller samples), zero before.
