@@ -102,6 +102,6 @@ slip:                      # a sliding stance foot narrows the steps (systems/co
   speed: 0.1               # m/s, single-support stance-foot speed that counts as slipping (0: off)
   vertical_speed: 0.05     # m/s, and slower than this vertically (sliding, not a foot bouncing off)
   settle: 0.1              # fraction of the stance at each end not watched (touch-down, lift-off)
-  persist_s: 0.01          # s of uninterrupted slipping that latch it
+  persist_s: 0.02          # s of uninterrupted slipping that latch it (a foot shoved by a 10 N lateral load from t = 0 slides ~18 ms)
   arm_s: 0.4               # s of walking watched: the first gait cycle (a push's recovery step may slide on any ground)
   ramp_s: 0                # s, the level's ramp to 1 (0: a step; foot_placement: max_width -> max_width_slip)

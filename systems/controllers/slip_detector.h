@@ -49,7 +49,7 @@ struct SlipDetectorConfig {
   double speed = 0.1;       // m/s, horizontal stance-foot speed that counts as slipping; 0: off
   double vertical_speed = 0.05;  // m/s, a sliding foot's |v_z| stays below this (it does not leave the ground)
   double settle = 0.1;      // fraction of the stance at each end that is not watched
-  double persist_s = 0.01;  // s of uninterrupted slipping that latch the level
+  double persist_s = 0.02;  // s of uninterrupted slipping that latch the level
   double arm_s = 0.4;       // s, the detector watches the first this of the walk (from the gait's start)
   double ramp_s = 0.0;      // s, the level's rise from 0 to 1 once latched (0: a step)
 };
