@@ -32,7 +32,9 @@
 // With speed 0.1 and settle 0.1, none of 20 10-s walks on the nominal ground latched (the nominal
 // walk, cart, box, pushes of 70 and 75 N, +-1.1 m/s, a lateral walk, a turn, MuJoCo, ...: each log
 // bit for bit the one with speed 0); speed 0.15 or settle 0.2 latched friction 0.55 too late (fell
-// at 1.0 s).
+// at 1.0 s). persist_s 0.02: a 10 N lateral load from t = 0 (0.3 m/s, uncompensated) slides a foot
+// for ~18 ms on friction 0.8; with 0.01 that latched and the narrowed steps tipped the walk at
+// 2.2 s; 0.025 lost friction 0.45 on the estimated state.
 // speed 0: no detector (s stays 0).
 //
 // Ports: inputs model ModelView, gait GaitState; output level double (s, from the state).

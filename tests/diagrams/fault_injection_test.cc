@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Rang
 // down, left and right (measured 2026-12-15 with 20 s runs of `run walk`: they walk at 0.05 and
 // 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude); friction 0.6 with
 // the Mahony attitude (fell at 1.18 s before the slip detector), 0.55 and 0.45 (0.45-0.7 walk 20 s
-// at both speeds on every state since the slip detector). 3 ticks of delay are not in the class
+// at both speeds on every state since the slip detector, but 0.45 on Mahony at 0.05 m/s: 0.71 s). 3 ticks of delay are not in the class
 // yet: 0.3 m/s walks (ThreeTickDelay... below), 0.05 m/s falls; friction 0.4 and below falls
 // (KnownLimitsLowFriction).
 class FaultClass : public ::testing::TestWithParam<std::tuple<int, bool>> {};
