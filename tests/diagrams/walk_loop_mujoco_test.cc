@@ -96,7 +96,8 @@ TEST_P(PushMujoco, RecoversWithinTheHardwareTime) {
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, PushMujoco, ::testing::Values(PushCase{'x', 75.0, 0.8}, PushCase{'y', 65.0, 0.8}));
 
 TEST(WalkLoopMujoco, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
-  WalkOptions o = OnMujoco(0.05, 3.0);
+  WalkOptions o = OnMujoco(0.05, test::TestDuration(3.0, 1.0));  // torques compared over the first
+  // second: the sanitizers walk that second only (Ipopt's allocations are slow under ASan)
   const WalkResult dense = RunWalk(o);
   o.qp_solver = "ipopt";
   const WalkResult ipopt = RunWalk(o);

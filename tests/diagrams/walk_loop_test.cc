@@ -154,7 +154,8 @@ TEST(WalkLoop, AllocatesNoMoreThanTheSimbodyPlantDoes) {
 }
 
 TEST(WalkLoop, IpoptBackendWalksThreeSecondsWithTorquesCloseToTheDenseRun) {
-  WalkOptions o = Options(0.05, 3.0);
+  WalkOptions o = Options(0.05, test::TestDuration(3.0, 1.0));  // torques compared over the first
+  // second: the sanitizers walk that second only (Ipopt's allocations are slow under ASan)
   const WalkResult dense = RunWalk(o);
   o.qp_solver = "ipopt";
   const WalkResult ipopt = RunWalk(o);

@@ -66,7 +66,7 @@ void Report(const char* what, const Agreement& a) {
 }
 
 TEST(DenseVsIpoptTest, AgreeOnRandomControllerSizedProblems) {
-  const int count = test::TestCount(1000, 250);  // 1000 (sanitizers: fewer)
+  const int count = test::TestCount(1000, 100);  // 1000 (sanitizers: fewer; Ipopt's allocations are slow there)
   const Agreement a = CompareOn(count, 2024, testing::RandomControllerSizedQp);
   Report("random 6-40 variables", a);
   EXPECT_EQ(a.problems, count);
@@ -74,15 +74,17 @@ TEST(DenseVsIpoptTest, AgreeOnRandomControllerSizedProblems) {
 }
 
 TEST(DenseVsIpoptTest, AgreeOnContactQps) {
-  const Agreement a = CompareOn(200, 7, testing::ContactQp);
+  const int count = test::TestCount(200, 50);
+  const Agreement a = CompareOn(count, 7, testing::ContactQp);
   Report("contact QP (6 variables, 10 rows)", a);
-  EXPECT_EQ(a.problems, 200);
+  EXPECT_EQ(a.problems, count);
 }
 
 TEST(DenseVsIpoptTest, AgreeOnTorqueQps) {
-  const Agreement a = CompareOn(200, 8, testing::TorqueQp);
+  const int count = test::TestCount(200, 50);
+  const Agreement a = CompareOn(count, 8, testing::TorqueQp);
   Report("torque QP (30 variables, 6 equalities, 22 rows)", a);
-  EXPECT_EQ(a.problems, 200);
+  EXPECT_EQ(a.problems, count);
 }
 
 TEST(DenseVsIpoptTest, BothDetectInfeasibility) {
