@@ -5,9 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "systems/framework/diagram_builder.h"
-#include "systems/framework/simulator.h"
 #include "tests/controllers/controller_test_util.h"
+#include "tests/controllers/model_gait_loop.h"
 
 namespace braver {
 namespace {
@@ -63,27 +62,12 @@ TEST(GroundEstimator, SlopeIsClamped) {
   EXPECT_NEAR(c(1), c(2), 1e-9);
 }
 
-struct Harness {
-  RobotState state = test::MakeState(test::NominalJoints());
-  GaitState gait;  // both standing
-  std::unique_ptr<Diagram> diagram;
-  std::unique_ptr<Simulator> sim;
-  GroundEstimator* ge = nullptr;
+struct Harness : test::ModelGaitLoop<GroundEstimator> {
+  GroundEstimator* ge;
   RobotModel model{test::BraverUrdf()};
 
-  explicit Harness(const GroundEstimatorConfig& c = {}) {
-    DiagramBuilder b("d");
-    auto& xs = b.Add<ValueSource<RobotState>>("state", &state);
-    auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
-    auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
-    ge = &b.Add<GroundEstimator>("ground", c, kPeriod);
-    b.Connect(xs.y(), rm.state());
-    b.Connect(rm.model(), ge->model());
-    b.Connect(gs.y(), ge->gait());
-    diagram = b.Build();
-    sim = std::make_unique<Simulator>(*diagram);
-    sim->Initialize();
-  }
+  explicit Harness(const GroundEstimatorConfig& c = {})
+      : ModelGaitLoop("ground", c, test::MakeState(test::NominalJoints())), ge(block) {}
   const GroundPlane& Step(int n = 1) {
     sim->AdvanceTo(sim->time() + n * kPeriod);
     test::UpdateModel(&model, state);

@@ -5,9 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "systems/framework/diagram_builder.h"
-#include "systems/framework/simulator.h"
 #include "tests/controllers/controller_test_util.h"
+#include "tests/controllers/model_gait_loop.h"
 
 namespace braver {
 namespace {
@@ -26,25 +25,10 @@ RobotState Translating(const Vector3d& vel) {
   return test::MakeState(test::NominalJoints(), Eigen::Quaterniond::Identity(), v);
 }
 
-struct Harness {
-  RobotState state = Translating(Vector3d::Zero());
-  GaitState gait;
-  std::unique_ptr<Diagram> diagram;
-  std::unique_ptr<Simulator> sim;
-  SlipDetector* sd = nullptr;
+struct Harness : test::ModelGaitLoop<SlipDetector> {
+  SlipDetector* sd;
 
-  explicit Harness(const SlipDetectorConfig& c) {
-    DiagramBuilder b("d");
-    auto& xs = b.Add<ValueSource<RobotState>>("state", &state);
-    auto& gs = b.Add<ValueSource<GaitState>>("gait", &gait);
-    auto& rm = b.Add<RobotModelBlock>("model", test::Prototype(), kPeriod);
-    sd = &b.Add<SlipDetector>("slip", c, kPeriod);
-    b.Connect(xs.y(), rm.state());
-    b.Connect(rm.model(), sd->model());
-    b.Connect(gs.y(), sd->gait());
-    diagram = b.Build();
-    sim = std::make_unique<Simulator>(*diagram);
-    sim->Initialize();
+  explicit Harness(const SlipDetectorConfig& c) : ModelGaitLoop("slip", c, Translating(Vector3d::Zero())), sd(block) {
     SingleSupport(kLeft, 0.5);
   }
   // Leg `leg` in stance at `progress`, the other in swing, walking.
