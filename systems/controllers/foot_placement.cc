@@ -63,7 +63,7 @@ void FootPlacement::CalcTargets(const Context& ctx, FootTargets* out) const {
   const double tau_t = config_.ext_transient;
   const Eigen::Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
   const double s_slip = std::isfinite(ctx.input(slip_)) ? std::clamp(ctx.input(slip_), 0.0, 1.0) : 0.0;
-  const double max_width = s_slip > 0.0 ? config_.max_width + s_slip * (config_.max_width_slip - config_.max_width) : config_.max_width;
+  const double max_width = config_.max_width + s_slip * (config_.max_width_slip - config_.max_width);  // s = 0: exactly max_width
   *out = mem.targets;
   for (int i = 0; i < kNumLegs; ++i) {
     if (g.stance[i] || !mem.initialized) {

@@ -49,7 +49,6 @@ void SlipDetector::Update(Context& ctx) const {
   }
   m.slip_s += period_;
   if (m.slip_s > config_.persist_s) m.latched_at = m.t;
-
 }
 
 }  // namespace braver
