@@ -120,7 +120,13 @@ std::unique_ptr<Diagram> BuildDiagramFromSpecText(const std::string& text, const
   }
   if (!root.IsMap()) throw InputError(source + ": a diagram spec is a YAML map with 'name' and 'systems'");
   const std::string name = root["name"] ? root["name"].Scalar() : "diagram";
-  return BuildNode(root, name, source, registry);
+  try {
+    return BuildNode(root, name, source, registry);
+  } catch (const YAML::Exception& e) {
+    // A safety net: every getter above names its key; a YAML conversion that escapes one is still
+    // the spec's fault, reported at its line rather than as an internal error.
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": a value of the wrong type or form: " + e.msg);
+  }
 }
 
 std::unique_ptr<Diagram> BuildDiagramFromSpecFile(const std::string& path, const BlockRegistry& registry) {

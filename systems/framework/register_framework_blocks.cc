@@ -20,23 +20,30 @@ std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
   for (const YAML::Node& c : channels) {
     if (!c.IsMap() || !c["name"]) p.Fail("channels", "entries need a 'name'");
     const std::string ch = c["name"].Scalar();
-    const int size = c["size"] ? c["size"].as<int>() : 1;
+    // The channel's own keys, read with the same typed getters (and errors) as a block's.
+    const Params cp(c, p.where() + ", parameter 'channels', channel '" + ch + "'", {"name"});
+    const int size = cp.GetInt("size", 1);
+    if (size < 1) cp.Fail("size", "must be >= 1, got " + std::to_string(size));
+    const YAML::Node col_node = cp.GetNode("columns");
+    const YAML::Node unit_node = cp.GetNode("units");
+    if (col_node && !col_node.IsSequence()) cp.Fail("columns", "must be a list of column names");
+    if (unit_node && !unit_node.IsScalar() && !unit_node.IsSequence()) cp.Fail("units", "must be a unit or a list of units");
     std::vector<std::string> cols, units;
-    if (c["columns"]) {
-      for (const auto& x : c["columns"]) cols.push_back(x.Scalar());
+    if (col_node) {
+      for (const auto& x : col_node) cols.push_back(x.Scalar());
     } else if (size == 1) {
       cols.push_back(ch);
     } else {
       for (int i = 0; i < size; ++i) cols.push_back(ch + "_" + std::to_string(i));
     }
-    if (c["units"]) {
-      if (c["units"].IsScalar()) {
-        units.assign(size, c["units"].Scalar());
-      } else {
-        for (const auto& x : c["units"]) units.push_back(x.Scalar());
-      }
+    if (unit_node && unit_node.IsScalar()) {
+      units.assign(static_cast<std::size_t>(size), unit_node.Scalar());
+    } else if (unit_node) {
+      for (const auto& x : unit_node) units.push_back(x.Scalar());
     }
-    if (c["scalar"] && c["scalar"].as<bool>()) {  // a `double` port instead of Vector<1>
+    const bool scalar = cp.GetBool("scalar", false);  // a `double` port instead of Vector<1>
+    cp.CheckAllUsed();
+    if (scalar) {
       sink->AddChannel<double>(ch, cols, units);
       continue;
     }

@@ -117,5 +117,22 @@ TEST(DiagramSpec, LogSinkFromSpec) {
   EXPECT_EQ(log.units()[1], "s");
 }
 
+// A LogSink channel's keys are typed like a block's parameters: a wrong value names the channel
+// and the key (fuzz_diagram_spec found `size: <bytes>` escaping as yaml-cpp's "bad conversion").
+TEST(DiagramSpec, LogSinkChannelErrorsNameTheChannelAndKey) {
+  const auto spec = [](const std::string& channel) {
+    return "name: x\nsystems:\n  - {name: log, type: LogSink, period: 0.1, channels: [" + channel + "]}\n";
+  };
+  EXPECT_THAT(ErrorOf(spec("{name: clk, size: \"\\xCA\\xCA1\"}")),
+              HasSubstr("channel 'clk': parameter 'size' must be a number"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, size: 2.5}")), HasSubstr("channel 'clk': parameter 'size' must be an integer"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, size: -3}")), HasSubstr("channel 'clk': parameter 'size' must be >= 1, got -3"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, size: 5}")), HasSubstr("channel 'clk' has size 5; supported sizes: 1, 2, 3, 4, 6, 9, 12"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, scalar: [1]}")), HasSubstr("channel 'clk': parameter 'scalar' must be true or false"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, columns: a}")), HasSubstr("channel 'clk': parameter 'columns' must be a list"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, units: {a: 1}}")), HasSubstr("channel 'clk': parameter 'units' must be a unit or a list"));
+  EXPECT_THAT(ErrorOf(spec("{name: clk, sise: 2}")), HasSubstr("channel 'clk': unknown parameter 'sise'"));
+}
+
 }  // namespace
 }  // namespace braver
