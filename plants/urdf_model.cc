@@ -5,6 +5,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -48,6 +49,50 @@ urdf::ModelInterfaceSharedPtr ParseWithUrdfdom(const std::string& xml, std::stri
   console_bridge::useOutputHandler(previous);
   *messages += handler.messages();
   return model;
+}
+
+// TinyXML 2.6 (Debian's, under urdfdom) trusts a UTF-8 lead byte's length: a multi-byte sequence cut
+// short by the end of the text makes it read past the terminator (ASan: heap-buffer-overflow in
+// TiXmlBase::GetEntity, found by fuzz_urdf), and a NUL byte ends its document silently. So the
+// text must be well-formed UTF-8 without NUL bytes before TinyXML sees it (RFC 3629: no overlong
+// forms, no surrogates, nothing above U+10FFFF).
+void CheckUtf8(const std::string& xml, const std::string& src) {
+  const auto fail = [&](std::size_t at, const std::string& what) {
+    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+    throw InputError(src + ": " + what + " at byte " + std::to_string(at) + " (line " + std::to_string(line) +
+                     "); a URDF is UTF-8 (or ASCII) text: re-save it as UTF-8.");
+  };
+  const auto* b = reinterpret_cast<const unsigned char*>(xml.data());
+  const std::size_t n = xml.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = b[i];
+    if (c == 0) fail(i, "a NUL byte");
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    int len = 0;
+    unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      fail(i, "an invalid UTF-8 byte");
+    }
+    if (i + static_cast<std::size_t>(len) > n) fail(i, "a UTF-8 sequence cut short by the end of the text");
+    for (int k = 1; k < len; ++k) {
+      const unsigned ck = b[i + static_cast<std::size_t>(k)];
+      if (ck < (k == 1 ? lo : 0x80u) || ck > (k == 1 ? hi : 0xBFu)) fail(i, "a malformed UTF-8 sequence");
+    }
+    i += static_cast<std::size_t>(len);
+  }
 }
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
@@ -140,6 +185,7 @@ int UrdfModel::BodyIndexOfLink(const std::string& link) const {
 void UrdfModel::Build(const std::string& xml) {
   const std::string src = "URDF '" + source_ + "'";
 
+  CheckUtf8(xml, src);
   // ---- Structure from the XML itself (document order, clear messages). ----
   TiXmlDocument doc;
   doc.Parse(xml.c_str());

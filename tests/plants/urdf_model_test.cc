@@ -14,6 +14,7 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string ModelPath(const std::string& file) {
   return DataPath("plants/models/" + file);
@@ -166,6 +167,19 @@ TEST(UrdfModelTest, XmlError) {
   const std::string e = ErrorOf("<robot name=\"r\"><link name=\"torso\"></robot>");
   EXPECT_THAT(e, HasSubstr("test.urdf"));
   EXPECT_THAT(e, HasSubstr("XML error at line 1"));
+}
+
+TEST(UrdfModelTest, TextThatIsNotUtf8IsRejectedBeforeTheXmlParser) {
+  // TinyXML would read past the end of a cut-short sequence (fuzz_urdf's heap-buffer-overflow).
+  EXPECT_THAT(ErrorOf("<robot name=\"r\">\n\xEF\xEF"), HasSubstr("a UTF-8 sequence cut short by the end of the text at byte 17 (line 2)"));
+  EXPECT_THAT(ErrorOf("<robot name=\"r\xFF\"/>"), HasSubstr("an invalid UTF-8 byte at byte 14 (line 1)"));
+  EXPECT_THAT(ErrorOf("<robot name=\"\xC0\xAF\"/>"), HasSubstr("an invalid UTF-8 byte at byte 13"));       // overlong '/'
+  EXPECT_THAT(ErrorOf("<robot name=\"\xED\xA0\x80\"/>"), HasSubstr("a malformed UTF-8 sequence at byte 13"));  // a surrogate
+  EXPECT_THAT(ErrorOf(std::string("<robot name=\"r\"/>\0<x/>", 22)), HasSubstr("a NUL byte at byte 17 (line 1)"));
+  // Well-formed UTF-8 (2-, 3- and 4-byte characters) passes on to the URDF checks.
+  const std::string ok = ErrorOf("<robot name=\"r\xC3\xA9\xE2\x82\xAC\xF0\x9F\xA6\xBF\"/>");
+  EXPECT_THAT(ok, Not(HasSubstr("UTF-8")));
+  EXPECT_THAT(ok, HasSubstr("test.urdf"));
 }
 
 TEST(UrdfModelTest, NotARobot) {
