@@ -28,7 +28,7 @@ foot_placement:            # Raibert + capture point + integral (systems/control
   integral_band: 0.05      # m/s, the integrand (error low-passed over T/2) saturates at +-this
   lateral_offset: 0.12     # m, nominal lateral foot distance from the CoM
   min_width: 0.05          # m, feet never closer than this to the CoM laterally
-  max_width: 0.30          # m
+  max_width: 0.28          # m, asks ~0.75 of the ground's friction 0.8 (foot_placement.h)
   max_width_slip: 0.135    # m, max_width once a stance foot slipped (slip: below)
   max_step: 0.20           # m, forward/backward from the predicted CoM (leg reach)
   freeze_after: 0.85       # fraction of the swing after which the target is held

@@ -78,8 +78,8 @@
 // 0.1 s push seen at a random moment.
 // Measured, the push grid of the README's low-lag section (0.1 s, +-30 ... 70 N forward and
 // lateral, four push times over the gait cycle, compensation on, 80 pushes;
-// diagrams/sweeps/push_grid.yaml): the low-lag estimate recovers from 77, the proposed one from
-// 64 (72 and 64 unclipped, the proposed cells all the same; 37 and 52 with the full instantaneous
+// diagrams/sweeps/push_grid.yaml), with max_width 0.30 m (0.28 since: below): the low-lag estimate
+// recovers from 77, the proposed one from 64 (72 and 64 unclipped, the proposed cells all the same; 37 and 52 with the full instantaneous
 // shift); the low-lag one falls from two pushes the proposed one recovers from (lateral 70 N,
 // one as the swing leg on the pushed side lifts off: it lands 0.35 m out at 4.6 m/s, early, and
 // bounces); where both recover the low-lag one is 0.26 s sooner on average.
@@ -94,7 +94,19 @@
 // 61; a rate limit of 0.5, 1, 2 m/s on the force's part of the target, unclipped: 1, 1, 5 of the
 // six still fell.
 // The step is clamped to |x - c_td,x| <= max_step (forward/back, heading frame) and the lateral
-// offset to [min_width, max_width] outward of the CoM so that the feet never cross.
+// offset to [min_width, max_width] outward of the CoM so that the feet never cross, and so that
+// no catch step asks more friction than the ground gives: a point foot landing d beside the CoM
+// asks about d / h of it (h ~ 0.372 m, the CoM over the contact; below), so max_width 0.28 m asks
+// ~0.75 of the nominal ground's 0.8. The nominal walk's widest step, the first one's catch, lands
+// 0.278 m out, so the clamp leaves it alone: 10 s `run walk` logs are bit for bit those of 0.30 at
+// 0.05, 0.3, 0.5 and 1.0 m/s, sideways at 0.2 m/s, on the Mahony state at 0.3 m/s, under a 10 N
+// lateral step; they differ (none falls) at -1.0 m/s, turning at 0.3 rad/s, dragging the cart,
+// under a 3 N forward load from t = 0 and after the 75 N push. Measured on the push grid
+// (diagrams/sweeps/push_grid.yaml, 80 pushes per estimator, compensation on; 2026-12-15, main
+// 7255944): max_width 0.30 m: the proposed estimator recovers from 64, the low-lag one from 77;
+// 0.29: 68 and 79; 0.28: 78 and 80; 0.26: 76 and 80 (and the nominal first catch clamped). At
+// 0.30 the pushes it fell from ended on a catch step landing 0.34-0.36 m out (|F_xy| / F_z at the
+// ground's 0.8, the foot sliding); the low-lag estimate, quicker, put that step further out.
 // Slippery ground (the slip level s > 0 of SlipDetector: a stance foot slid): the lateral clamp
 // is max_width + s (max_width_slip - max_width). A point foot's force points from the foot to the
 // CoM, so a foot landing d beside the CoM asks a friction of about d / h (h ~ 0.37 m, the CoM over
@@ -132,7 +144,7 @@ struct FootPlacementConfig {
   double integral_band = 0.05;  // m/s, the integrand (error low-passed over T/2) saturates at +-this
   double lateral_offset = 0.12; // w, m, nominal lateral distance of a foot from the CoM
   double min_width = 0.05;      // m, closest a foot may land to the CoM laterally (no crossing)
-  double max_width = 0.30;      // m
+  double max_width = 0.28;      // m, the widest lateral step: ~0.75 of the friction a foot that far out asks (below)
   double max_width_slip = 0.135;  // m, max_width once the slip level s is 1 (slip_detector.h)
   double max_step = 0.20;       // m, largest forward/backward distance from the predicted CoM
   double freeze_after = 0.85;   // fraction of the swing after which the target is held

@@ -177,14 +177,14 @@ TEST(FootPlacement, StepsAreClamped) {
   };
   // Forward: step.x = (T_st / 2 + k_v) vx = (0.11 + k_v) vx. Lateral for the right leg:
   // -w + (0.11 + k_v) vy. Each case is far beyond its clamp for any k_v in [0, 0.3].
-  const double w = FootPlacementConfig{}.lateral_offset;
+  const double w = FootPlacementConfig{}.lateral_offset, w_max = FootPlacementConfig{}.max_width;
   const Case cases[] = {
       {Vector3d(3.0, 0.0, 0), kRight, 0.20, -w},  // too long forward: max_step
       {Vector3d(-3.0, 0.0, 0), kLeft, -0.20, w},  // too long backward
       {Vector3d(0.0, 2.0, 0), kRight, 0.0, -0.05},   // would cross under the CoM: min_width
       {Vector3d(0.0, -2.0, 0), kLeft, 0.0, 0.05},    // left foot likewise
-      {Vector3d(0.0, -3.0, 0), kRight, 0.0, -0.30},  // too wide: max_width
-      {Vector3d(0.0, 3.0, 0), kLeft, 0.0, 0.30},
+      {Vector3d(0.0, -3.0, 0), kRight, 0.0, -w_max},  // too wide: max_width
+      {Vector3d(0.0, 3.0, 0), kLeft, 0.0, w_max},
   };
   for (const double yaw : {0.0, 1.2}) {
     const Vector2d heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));

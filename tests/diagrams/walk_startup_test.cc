@@ -2,10 +2,11 @@
 // acceptance disturbance of the walking tests already present at t = 0 (3 N and 10 N steps
 // forward and lateral, a 3 N backward step, the roll sine, the cart, the box), compensation off
 // and on, at 0 and 0.3 m/s, and BRAVER starts and walks. A forward load sensed while standing
-// starts the gait at 0.1 s (gait_scheduler.h); the last test turns that off (load_force 0) and
-// sees 3 N forward topple the robot within its first steps, the mechanism it guards against.
-// Known limits (not tested, README): 10 N forward from t = 0 uncompensated falls (1.0 s at 0 m/s,
-// 1.8 s at 0.3 m/s), and -10 N backward compensated at 0.3 m/s falls at 0.9 s (as before).
+// starts the gait at 0.1 s (gait_scheduler.h); a test turns that off (load_force 0) and sees 5 N
+// forward topple the robot within its first steps, the mechanism it guards against. 10 N forward
+// uncompensated and -10 N backward compensated at 0 m/s walk since foot_placement.max_width is
+// 0.28 m (they fell at 0.30: 1.0 s and 0.81 s); the known limit, asserted below: -10 N backward
+// compensated at 0.3 m/s falls (0.80 s).
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -72,8 +73,10 @@ std::vector<StartCase> Cases() {
       for (const char* l : {"cart", "box:start=0"}) out.push_back({"", l, comp, v});
     }
     out.push_back({"force:x:step:amp=10", "", true, v});
+    out.push_back({"force:x:step:amp=10", "", false, v});
     out.push_back({"force:x:step:amp=-10", "", false, v});
   }
+  out.push_back({"force:x:step:amp=-10", "", true, 0.0});
   return out;
 }
 
@@ -81,33 +84,24 @@ INSTANTIATE_TEST_SUITE_P(FromTimeZero, StartUnderLoad, ::testing::ValuesIn(Cases
                          [](const ::testing::TestParamInfo<StartCase>& info) { return Name(info.param); });
 
 // The mechanism: without the load-sensed start (standing 0.3 s, right leg first whatever the
-// load) the same 3 N forward force from t = 0 topples the robot within its first steps.
-TEST(StartUnderLoad, WithoutTheSensedStartThreeNewtonsForwardFall) {
-  WalkOptions o = StartOptions({"force:x:step:amp=3", "", false, 0.0}, 3.0);
+// load) a 5 N forward force from t = 0 topples the robot within its first steps (measured 0.86 s;
+// 3 N walks since foot_placement.max_width is 0.28 m, it fell at 0.30); with it the same walk stands.
+TEST(StartUnderLoad, WithoutTheSensedStartFiveNewtonsForwardFall) {
+  WalkOptions o = StartOptions({"force:x:step:amp=5", "", false, 0.0}, 3.0);
+  EXPECT_FALSE(RunWalk(o).summary.fell);
   o.controller.gait.load_force = 0.0;
   const WalkResult r = RunWalk(o);
   EXPECT_TRUE(r.summary.fell);
   EXPECT_LT(r.summary.fall_time_s, 2.0);
 }
 
-// Known limit (measured 2026-12-15 on main): compensated, -10 N backward at 0 m/s from t = 0
-// falls (0.81 s) with the default foot placement, whose external-force shift counts a force as
-// sustained only as far as its ext_tau = 0.4 s low pass has seen it (the low-lag estimator's push
-// recovery, README); the proposed estimate rises through its moving average during the stand, so
-// the shift lags the load in the first steps. With the shift in full at once (ext_tau 0, the
-// earlier default) and the joint feedback's chatter guard off it walks (with the guard on, that
-// harder first step's impact latches the guard's soft gains and it falls; the guard's soft gains
-// in turn made -10 N to the right at 0.3 m/s, a known limit before, walk: it is in Cases()). Both
-// facts are asserted, so a fix shows here.
-TEST(StartUnderLoad, KnownLimitsTheShiftsLowPassAgainstALoadFromTimeZero) {
-  for (const StartCase& c : {StartCase{"force:x:step:amp=-10", "", true, 0.0}}) {
-    WalkOptions o = StartOptions(c, 3.0);
-    EXPECT_TRUE(RunWalk(o).summary.fell) << Name(c) << " walks now: move it into Cases()";
-    o.controller.foot_placement.ext_tau = 0.0;
-    o.controller.joint_feedback.chatter_threshold = 0.0;
-    const WalkSummary s = RunWalk(o).summary;
-    EXPECT_FALSE(s.fell) << Name(c) << ": " << s.reason << " at " << s.fall_time_s << " s";
-  }
+// Known limit (measured 2026-12-15 on main): compensated, -10 N backward at 0.3 m/s from t = 0
+// falls (0.80 s; 0.9 s with max_width 0.30), also with the foot placement's external-force shift
+// in full at once (ext_tau 0) and the joint feedback's chatter guard off. Asserted, so a fix shows.
+TEST(StartUnderLoad, KnownLimitTenNewtonsBackwardCompensatedAtWalkingSpeed) {
+  const StartCase c{"force:x:step:amp=-10", "", true, 0.3};
+  WalkOptions o = StartOptions(c, 3.0);
+  EXPECT_TRUE(RunWalk(o).summary.fell) << Name(c) << " walks now: move it into Cases()";
 }
 
 }  // namespace
