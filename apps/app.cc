@@ -51,7 +51,7 @@ const std::vector<Command>& Commands() {
       {"compare-logs", "two logs column by column: braver compare-logs A.csv B.csv [--tol 1e-9] (exit 1 if they differ)", CompareLogsCommand},
       {"test", "build and run the whole test suite (ctest); --sanitize: under ASan and UBSan", ScriptOnly},
       {"bench", "run the benchmarks: braver bench [NAME] [Google Benchmark flags]", ScriptOnly},
-      {"fuzz", "fuzz the parsers with libFuzzer: braver fuzz [TARGET...] [--seconds N]", ScriptOnly},
+      {"fuzz", "fuzz the parsers with libFuzzer: braver fuzz [TARGET...] [--seconds N] [--runs N] [--ci]", ScriptOnly},
   };
   return c;
 }
