@@ -244,7 +244,10 @@ TEST_P(CompensatedPush, IsRecoveredAsSoon) {
 // times (the low-lag one fell from 40 N forward and 50 N lateral before the split): within one
 // step (0.2 s, above) of it; 70 N backward and lateral at 5 s and to the right at 5.2 s: the
 // low-lag one fell from them before the transient's equilibrium shift was clipped (measured 1.19
-// against 1.38 s, 0.76 against 1.42 s, 0.75 against 1.50 s).
+// against 1.38 s, 0.76 against 1.42 s, 0.75 against 1.50 s); 70 N lateral to the left at 5.3 s
+// and to the right at 5.1 s: the low-lag one fell from them while the proposed one recovered
+// until foot_placement.max_width went from 0.30 to 0.28 m (measured 0.54 against 1.39 s, 0.69
+// against 1.31 s).
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
                          ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
                                            PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0},
@@ -253,7 +256,8 @@ INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
                                            PushCase{'y', "50", 1.0, 0.2}, PushCase{'y', "60", 1.0, 0.2},
                                            PushCase{'y', "-40", 1.0, 0.2, 0.1}, PushCase{'y', "-50", 1.0, 0.2, 0.2},
                                            PushCase{'x', "-70", 1.0, 0.2}, PushCase{'y', "70", 1.0, 0.2},
-                                           PushCase{'y', "-70", 1.0, 0.2, 0.2}));
+                                           PushCase{'y', "-70", 1.0, 0.2, 0.2}, PushCase{'y', "70", 1.0, 0.2, 0.3},
+                                           PushCase{'y', "-70", 1.0, 0.2, 0.1}));
 
 }  // namespace
 }  // namespace braver
