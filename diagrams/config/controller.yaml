@@ -62,6 +62,11 @@ trunk:                     # eqs. 19-23 (systems/controllers/trunk_planner.h)
   fz_min: 2                # N
   fz_max: 250              # N
   ramp: 0.1                # fraction of stance for the Fz_max ramps
+  sway_shift: 0.04         # m, the start's weight shift towards the first stance foot (systems/controllers/start_sway.h; 0 with sway_speed 0: off)
+  sway_speed: 0.3          # m/s, towards that foot at the first lift-off
+  sway_s: 0.25             # s, the sway's length, ending at the first lift-off
+  kp_sway: 100             # 1/s^2
+  kd_sway: 16              # 1/s
 
 tasks:                     # eqs. 24-28 and KinWBC (systems/controllers/whole_body_planner.h)
   kp_rot: [250, 250, 60]

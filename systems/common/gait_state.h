@@ -14,6 +14,9 @@ struct GaitState {
   double swing_duration = 0.18;           // s
   double stance_duration = 0.22;          // s
   bool walking = false;                   // false during the initial standing period
+  double start_in = 0.0;                  // s until the first lift-off (0 once walking)
+  int first_leg = 1;                      // the leg that lifts off first (0 left, 1 right)
+  double lateral_load = 0.0;              // N, the sensed lateral load while standing (heading frame, + left; 0 once walking)
 };
 
 }  // namespace braver

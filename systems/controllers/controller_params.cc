@@ -47,7 +47,9 @@ void ReadParams(const Params& p, TrunkPlannerConfig* c) {
   Vec(p, "kp_rot", &c->kp_rot);
   Vec(p, "kd_rot", &c->kd_rot);
   Vec(p, "q1", &c->q1);
-  for (auto [k, v] : {std::pair{"q2", &c->q2}, {"mu", &c->mu}, {"fz_min", &c->fz_min}, {"fz_max", &c->fz_max}, {"ramp", &c->ramp}}) {
+  for (auto [k, v] : {std::pair{"q2", &c->q2}, {"mu", &c->mu}, {"fz_min", &c->fz_min}, {"fz_max", &c->fz_max}, {"ramp", &c->ramp},
+                      {"sway_shift", &c->sway.shift}, {"sway_speed", &c->sway.speed}, {"sway_s", &c->sway.duration_s},
+                      {"kp_sway", &c->sway.kp}, {"kd_sway", &c->sway.kd}}) {
     Num(p, k, v);
   }
 }

@@ -33,6 +33,7 @@ struct BodyReference {
   static constexpr const char* kTypeName = "BodyReference";
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      // c^d, m, world
   Eigen::Vector3d com_vel = Eigen::Vector3d::Zero();  // c_dot^d, m/s, world
+  Eigen::Vector3d com_acc = Eigen::Vector3d::Zero();  // m/s^2, world: added to the CoM task's c_ddot^d (the start's sway)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // R^d, torso to world
   Eigen::Vector3d omega = Eigen::Vector3d::Zero();    // rad/s, world
 };

@@ -32,22 +32,28 @@ GaitScheduler::GaitScheduler(std::string name, const GaitConfig& c, double perio
 void GaitScheduler::CalcGait(const Context& ctx, GaitState* out) const {
   const Start& s = ctx.state(start_);
   *out = At(ctx.time(), s.t_start, s.first_leg);
+  if (!out->walking) out->lateral_load = s.lateral;
 }
 
 void GaitScheduler::Update(Context& ctx) const {
   const double t = ctx.time();
   Start& s = ctx.mutable_state(start_);
-  // Only while standing on the time-only schedule: a start moves once, and only earlier.
-  if (config_.load_force <= 0.0 || s.sensed || t >= s.t_start) return;
+  if (t >= s.t_start) return;
   const Eigen::Vector2d f = ctx.input(load_).head<2>();
-  if (!f.allFinite()) return;
+  if (!f.allFinite()) {
+    s.lateral = 0.0;
+    return;
+  }
   const RobotModel* m = ctx.input(model_).model;
   double yaw = 0.0;
   if (m != nullptr) yaw = std::atan2(m->torso_rotation()(1, 0), m->torso_rotation()(0, 0));
   const double forward = f.x() * std::cos(yaw) + f.y() * std::sin(yaw), lateral = -f.x() * std::sin(yaw) + f.y() * std::cos(yaw);
+  s.lateral = lateral;
+  // Only while standing on the time-only schedule: a start moves once, and only earlier.
+  if (config_.load_force <= 0.0 || s.sensed) return;
   const double t_start = std::max(config_.load_start_s, t + period_);
   if (!(forward > config_.load_force) || t_start >= config_.start_s) return;
-  s = Start{t_start, lateral > config_.load_force ? 1 : 0, true};
+  s = Start{t_start, lateral > config_.load_force ? 1 : 0, true, lateral};
 }
 
 GaitState GaitScheduler::At(double t, double t_start, int first_leg) const {
@@ -55,6 +61,8 @@ GaitState GaitScheduler::At(double t, double t_start, int first_leg) const {
   g.stance_duration = config_.duty * config_.cycle_s;
   g.swing_duration = (1.0 - config_.duty) * config_.cycle_s;
   g.walking = t >= t_start;
+  g.start_in = g.walking ? 0.0 : t_start - t;
+  g.first_leg = first_leg;
   // The first leg starts its swing at t_start; the other one is half a cycle behind.
   double offset[kNumLegs] = {config_.duty - 0.5, config_.duty - 0.5};
   offset[first_leg] = config_.duty;

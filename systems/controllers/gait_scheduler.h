@@ -7,7 +7,10 @@
 // of (duty - 0.5) T = 0.02 s per cycle. The offsets make the first leg lift off exactly at
 // t_start (the other one half a cycle later). Before t_start both legs stand (walking = false);
 // the first leg's stance_progress then ramps from 0.5 to 1 over the last duty T so that its
-// planned force ramps down before the first lift-off.
+// planned force ramps down before the first lift-off. While standing the output also says when
+// the first lift-off comes (start_in = t_start - t, s; 0 once walking), which leg (first_leg) and
+// the lateral component of the sensed load (lateral_load, N, heading frame, + left; the last
+// sample's, whatever load_force; 0 once walking or without a finite load).
 // Start-up under load: standing on two point feet side by side gives no sagittal support;
 // the CoM, 1.7 cm ahead of the feet in the nominal stance, diverges as an inverted pendulum
 // (omega0 = sqrt(g / z0) ~ 5 1/s), faster under a forward force present from t = 0: with the
@@ -67,6 +70,7 @@ class GaitScheduler final : public System {
     double t_start = 0.0;  // s
     int first_leg = 1;
     bool sensed = false;  // a load moved the start
+    double lateral = 0.0;  // N, the last sample's lateral load (heading frame, + left)
   };
   void CalcGait(const Context& ctx, GaitState* out) const;
   GaitConfig config_;

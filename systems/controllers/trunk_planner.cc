@@ -28,7 +28,7 @@ double RampedFzMax(double progress, double ramp, double fz_min, double fz_max) {
 }
 
 TrunkPlanner::TrunkPlanner(std::string name, const TrunkPlannerConfig& c, double period_s)
-    : System(std::move(name)), config_(c), period_(period_s) {
+    : System(std::move(name)), config_(c), sway_(c.sway), period_(period_s) {
   if (!(c.mu > 0.0) || !(c.fz_max > c.fz_min) || !(c.fz_min >= 0.0) || !(c.q2 > 0.0)) {
     throw InputError("trunk planner: need mu > 0, 0 <= fz_min < fz_max, q2 > 0");
   }
@@ -38,7 +38,7 @@ TrunkPlanner::TrunkPlanner(std::string name, const TrunkPlannerConfig& c, double
   command_ = DeclareInput<Eigen::Vector3d>("command", "m/s", Eigen::Vector3d::Zero());
   w_ext_ = DeclareInput<Vector6d>("external_wrench", "N", Vector6d::Zero());
   ground_ = DeclareInput<GroundPlane>("ground", "m", GroundPlane{});
-  body_ = DeclareOutput<BodyReference>("body", "", &TrunkPlanner::CalcBody, {model_.index, command_.index, ground_.index});
+  body_ = DeclareOutput<BodyReference>("body", "", &TrunkPlanner::CalcBody, {model_.index, gait_.index, command_.index, ground_.index});
   plan_ = DeclareOutput<ContactPlan>("plan", "N", &TrunkPlanner::CalcPlan, AllInputs(*this));
   memory_ = DeclareState<Memory>("memory", Memory{});
   work_ = DeclareScratch<Work>("qp", [] {
@@ -68,6 +68,28 @@ void TrunkPlanner::CalcBody(const Context& ctx, BodyReference* out) const {
   out->com_vel << cmd.x(), cmd.y(), 0.0;
   out->rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   out->omega << 0.0, 0.0, cmd.z();
+  out->com_acc.setZero();
+  const GaitState& g = ctx.input(gait_);
+  if (SwayRunning(mem, g)) {
+    const Eigen::Vector2d& u = mem.sway_u;
+    const double e = u.dot(c.head<2>() - mem.sway_c0), e_dot = u.dot(m.com_velocity().head<2>());
+    const double k = SwayScale(g, mem, m.total_mass());
+    out->com_vel.head<2>() += u * (k * sway_.Profile(g.start_in)[1]);
+    out->com_acc.head<2>() = u * sway_.Command(g.start_in, e, e_dot, k);
+  }
+}
+
+double TrunkPlanner::SwayScale(const GaitState& g, const Memory& mem, double mass) const {
+  // A lateral load f towards the first stance foot moves the stance's pendulum equilibrium by
+  // f z0 / (m g) towards it, as the sway does: the sway gives way by that much.
+  const double side = g.first_leg == 1 ? 1.0 : -1.0, d = sway_.config().shift;
+  if (!(d > 0.0) || !std::isfinite(g.lateral_load)) return 1.0;
+  return std::clamp(1.0 - side * g.lateral_load * mem.z0 / (mass * 9.81 * d), 0.0, 1.0);
+}
+
+bool TrunkPlanner::SwayRunning(const Memory& mem, const GaitState& g) const {
+  // A start moved earlier (start_in falls faster than time) ends the sway at once.
+  return mem.sway == 1 && !g.walking && g.start_in >= mem.sway_r - 1.5 * period_;
 }
 
 void TrunkPlanner::CalcPlan(const Context& ctx, ContactPlan* out) const {
@@ -83,6 +105,7 @@ void TrunkPlanner::CalcPlan(const Context& ctx, ContactPlan* out) const {
   Vector6d Wd;
   Wd.head<3>() = mass * (config_.kp_com.cwiseProduct(ref.com - c) + config_.kd_com.cwiseProduct(ref.com_vel - cd)) +
                  Eigen::Vector3d(0.0, 0.0, mass * 9.81);
+  if (!ref.com_acc.isZero(0.0)) Wd.head<3>() += mass * ref.com_acc;
   const Eigen::Vector3d e_R = RotationError(ref.rotation, m.torso_rotation());
   Wd.tail<3>() = m.centroidal_inertia() *
                  (config_.kp_rot.cwiseProduct(e_R) + config_.kd_rot.cwiseProduct(ref.omega - w));
@@ -166,6 +189,21 @@ void TrunkPlanner::Update(Context& ctx) const {
     mem.yaw_set = true;
   }
   mem.yaw_d += ctx.input(command_).z() * period_;
+  if (sway_.enabled()) {
+    const GaitState& g = ctx.input(gait_);
+    const double D = sway_.config().duration_s;
+    if (mem.sway == 0 && !g.walking && g.start_in <= D + 0.5 * period_) {
+      // Begins only where the whole profile fits (not under a start moved earlier).
+      mem.sway = g.start_in >= D - 1.5 * period_ ? 1 : 2;
+      const RobotModel& m = *ctx.input(model_).model;
+      mem.sway_c0 = m.com_position().head<2>();
+      const double side = g.first_leg == 1 ? 1.0 : -1.0;  // the first stance foot: left (+y) when the right lifts off
+      mem.sway_u = side * Eigen::Vector2d(-std::sin(mem.yaw_d), std::cos(mem.yaw_d));
+    } else if (mem.sway == 1 && !SwayRunning(mem, g)) {
+      mem.sway = 2;
+    }
+    mem.sway_r = g.start_in;
+  }
   mem.last = ctx.output(plan_);
 }
 

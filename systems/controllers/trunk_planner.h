@@ -20,6 +20,18 @@
 // jumps at touch-down and lift-off); swing feet carry no force. Output F* and
 // W*_com,d = A F* (eq. 23). A failed solve keeps the last good plan and is counted.
 //
+// The start's sway (start_sway.h; beyond the paper): while standing, over the last sway_s
+// before the first lift-off, c_dot^d gets the profile's lateral velocity u y_dot and the
+// reference a lateral acceleration c_ddot^d = u StartSway::Command(...) (BodyReference::com_acc),
+// u the heading-frame lateral unit towards the first stance foot; W^d gets m c_ddot^d. The sway
+// runs only when it can run whole: a start that a sensed load moved earlier (gait_scheduler.h)
+// has none, and one moved during the sway ends it. A sensed lateral load f towards the first
+// stance foot (GaitState::lateral_load, the disturbance estimate whether compensated or not) moves
+// the stance's pendulum equilibrium by f z0 / (m g) towards that foot, as the sway does, so the
+// profile is scaled by k = clamp(1 - f z0 / (m g shift), 0, 1) (10 N: none; a load away from
+// that foot: k = 1). Measured: +10 N to the left from t = 0 (the left foot the first stance)
+// with the full sway fell at 1.07-1.08 s at 0.3 m/s.
+//
 // Ports: inputs model ModelView, gait GaitState, command Vector<3> (vx, vy m/s world; yaw rate
 // rad/s), external_wrench Vector<6> (W_ext, N and N m, default 0), ground GroundPlane (default
 // flat: no rise); outputs plan ContactPlan,
@@ -31,6 +43,7 @@
 #include "systems/controllers/controller_types.h"
 #include "systems/controllers/ground_plane.h"
 #include "systems/controllers/robot_model_block.h"
+#include "systems/controllers/start_sway.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
 
@@ -50,6 +63,7 @@ struct TrunkPlannerConfig {
   double fz_min = 2.0;                                     // N
   double fz_max = 250.0;                                   // N
   double ramp = 0.1;                                       // fraction of stance for the Fz_max ramps
+  StartSwayConfig sway;                                    // the start's lateral weight shift (start_sway.h)
 };
 
 class TrunkPlanner final : public System {
@@ -72,7 +86,13 @@ class TrunkPlanner final : public System {
     bool yaw_set = false;  // the heading and (com_height <= 0) the CoM height are latched at the first update
     double z0 = 0.0;
     ContactPlan last;
+    int sway = 0;                                        // 0 not begun, 1 running, 2 over (or none)
+    Eigen::Vector2d sway_c0 = Eigen::Vector2d::Zero();   // m, world: the CoM where the sway began
+    Eigen::Vector2d sway_u = Eigen::Vector2d::Zero();    // lateral unit towards the first stance foot
+    double sway_r = 0.0;                                 // s, start_in at the last update
   };
+  bool SwayRunning(const Memory& mem, const GaitState& g) const;
+  double SwayScale(const GaitState& g, const Memory& mem, double mass) const;
   struct Work {
     QpProblem problem[4];  // by stance mask: 1 left, 2 right, 3 both
     DenseQpSolver solver[4];
@@ -82,6 +102,7 @@ class TrunkPlanner final : public System {
   void CalcPlan(const Context& ctx, ContactPlan* out) const;
 
   TrunkPlannerConfig config_;
+  StartSway sway_;
   double period_;
   InputPort<ModelView> model_;
   InputPort<GaitState> gait_;

@@ -37,6 +37,7 @@ int FillTasks(const RobotModel& m, const GaitState& g, const BodyReference& body
   tasks[2].error = body.com - m.com_position();
   tasks[2].xd = body.com_vel;
   tasks[2].xdd = k.kp_com.cwiseProduct(tasks[2].error) + k.kd_com.cwiseProduct(body.com_vel - m.com_velocity());
+  if (!body.com_acc.isZero(0.0)) tasks[2].xdd += body.com_acc;  // the start's sway (trunk_planner.h)
   // 4. Swing feet, gains scheduled on the commanded speed (exactly kp_swing, kd_swing for u = 0).
   const double u = SwingGainBlend(k, body.com_vel.head<2>().norm());
   Eigen::Vector3d kp = k.kp_swing, kd = k.kd_swing;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -24,6 +25,21 @@ GaitConfig RightFirst() {
   return c;
 }
 GaitScheduler Default() { return GaitScheduler("gait", RightFirst(), 2e-3); }
+
+// While standing the gait says when the first lift-off comes and which leg lifts off; walking,
+// start_in is 0.
+TEST(GaitScheduler, StartInCountsDownToTheFirstLiftOff) {
+  const GaitScheduler gait = Default();
+  for (double t = 0.0; t < 0.6; t += 0.01) {
+    const GaitState g = gait.At(t);
+    EXPECT_EQ(g.first_leg, kRight);
+    EXPECT_NEAR(g.start_in, std::max(0.0, kStart - t), 1e-12) << t;
+    EXPECT_EQ(g.walking, t >= kStart) << t;
+  }
+  const GaitState g = gait.At(0.05, 0.1, kLeft);
+  EXPECT_EQ(g.first_leg, kLeft);
+  EXPECT_NEAR(g.start_in, 0.05, 1e-15);
+}
 
 // The short stand (start_s 0.1, first_leg left): the left leg lifts off at 0.1 s, the right one
 // at 0.3 s, and from then on every leg's phase is that of the right-first gait from 0.3 s.

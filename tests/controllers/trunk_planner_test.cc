@@ -307,6 +307,70 @@ TEST(TrunkPlanner, SwingLegCarriesNoForce) {
 }
 
 // Ramps of Fz_max: fz_min at touch-down and lift-off, fz_max in between, linear over `ramp`.
+// The start's sway (start_sway.h) on a robot held still (so the CoM's displacement and velocity
+// since the sway began are 0): nothing until sway_s before the first lift-off; then the body
+// reference carries u y_dot in c_dot^d and u (y_ddot + kp y + kd y_dot) in c_ddot^d, u the
+// lateral unit towards the first stance foot (+y, the left foot, when the right leg lifts off
+// first; -y otherwise), and the desired wrench m (kd_com (c_dot^d - c_dot) + c_ddot^d); nothing
+// once walking. A start that moves earlier during the sway ends it; a start already inside the
+// window at the first sample (a load moved it) has none.
+TEST(TrunkPlanner, StartSwayTowardsTheFirstStanceFoot) {
+  const RobotState s = test::MakeState(test::NominalJoints());
+  for (const int first_leg : {kRight, kLeft}) {
+    Harness h(s);
+    const StartSway sway(h.config.sway);
+    const double D = h.config.sway.duration_s, side = first_leg == kRight ? 1.0 : -1.0, mass = h.model.total_mass();
+    h.gait.first_leg = first_leg;
+    int swaying = 0;
+    for (int k = 0; k < 170; ++k) {
+      h.gait.start_in = 0.3 - k * kPeriod;
+      h.gait.walking = h.gait.start_in <= 0.0;
+      if (h.gait.walking) h.gait.start_in = 0.0;
+      h.Step();
+      const BodyReference& b = h.Body();
+      const double r = h.gait.start_in;
+      if (h.gait.walking || r > D) {
+        EXPECT_EQ(b.com_acc, Vector3d::Zero()) << k;
+        EXPECT_EQ(b.com_vel, Vector3d::Zero()) << k;
+        continue;
+      }
+      if (r > D - 2 * kPeriod) continue;  // the sample that begins it
+      ++swaying;
+      const Eigen::Vector3d p = sway.Profile(r);
+      EXPECT_NEAR(b.com_vel.y(), side * p[1], 1e-12) << k;
+      EXPECT_NEAR(b.com_acc.y(), side * (p[2] + h.config.sway.kp * p[0] + h.config.sway.kd * p[1]), 1e-9) << k;
+      EXPECT_EQ(b.com_acc.x(), 0.0);
+      EXPECT_EQ(b.com_acc.z(), 0.0);
+      EXPECT_NEAR(h.Plan().wrench_desired.y(), mass * (h.config.kd_com.y() * b.com_vel.y() + b.com_acc.y()), 1e-6) << k;
+    }
+    EXPECT_GE(swaying, static_cast<int>(std::round((D - 3 * kPeriod) / kPeriod))) << first_leg;
+    EXPECT_TRUE(h.gait.walking);
+  }
+  {  // The start moves 0.1 s earlier in the middle of the sway: the sway ends.
+    Harness h(s);
+    double r = 0.3;
+    for (int k = 0; k < 60; ++k, r -= kPeriod) {
+      h.gait.start_in = r;
+      h.Step();
+    }
+    EXPECT_NE(h.Body().com_acc.y(), 0.0);
+    r -= 0.1;
+    for (; r > kPeriod; r -= kPeriod) {
+      h.gait.start_in = r;
+      h.Step();
+      EXPECT_EQ(h.Body().com_acc, Vector3d::Zero()) << r;
+    }
+  }
+  {  // The start is 0.1 s away at the first sample: no sway.
+    Harness h(s);
+    for (double r = 0.1; r > kPeriod; r -= kPeriod) {
+      h.gait.start_in = r;
+      h.Step();
+      EXPECT_EQ(h.Body().com_acc, Vector3d::Zero()) << r;
+    }
+  }
+}
+
 TEST(TrunkPlanner, RampedFzMax) {
   const double lo = 2.0, hi = 250.0, r = 0.1;
   EXPECT_DOUBLE_EQ(RampedFzMax(0.0, r, lo, hi), lo);

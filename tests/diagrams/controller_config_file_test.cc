@@ -69,6 +69,11 @@ TEST(ControllerConfigFile, ShippedFileEqualsTheCppDefaults) {
   EXPECT_EQ(loaded.trunk.fz_min, defaults.trunk.fz_min);
   EXPECT_EQ(loaded.trunk.fz_max, defaults.trunk.fz_max);
   EXPECT_EQ(loaded.trunk.ramp, defaults.trunk.ramp);
+  EXPECT_EQ(loaded.trunk.sway.shift, defaults.trunk.sway.shift);
+  EXPECT_EQ(loaded.trunk.sway.speed, defaults.trunk.sway.speed);
+  EXPECT_EQ(loaded.trunk.sway.duration_s, defaults.trunk.sway.duration_s);
+  EXPECT_EQ(loaded.trunk.sway.kp, defaults.trunk.sway.kp);
+  EXPECT_EQ(loaded.trunk.sway.kd, defaults.trunk.sway.kd);
   EXPECT_EQ(loaded.tasks.kp_rot, defaults.tasks.kp_rot);
   EXPECT_EQ(loaded.tasks.kd_rot, defaults.tasks.kd_rot);
   EXPECT_EQ(loaded.tasks.kp_com, defaults.tasks.kp_com);

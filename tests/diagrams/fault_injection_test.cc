@@ -2,8 +2,9 @@
 // diagrams/sweeps/robustness.yaml at 0.05 m/s, on the true and on the estimated state, walks
 // (shortened to 5 s, the faults' windows inside it) and never sends a non-finite or out-of-limit
 // torque (checked on the log), except the rows the controller does not survive yet, whose
-// mechanism is checked instead (KnownLimits: friction 0.35 at the first steps); the class beyond
-// the matrix's rows (FaultClass: slopes of 5 deg in each direction, friction 0.45-0.6); the slip
+// mechanism is checked instead (KnownLimits: friction 0.3); the class beyond the matrix's rows
+// (FaultClass: slopes of 5 deg in each direction, friction 0.4-0.6); the start sway's mechanism
+// (off: friction 0.35 falls); the slip
 // detector's mechanism (off: friction 0.5 on the estimated state falls; on the nominal ground it
 // never acts); the delay's mechanism (the joint feedback's chatter guard off: 2 ticks fall); a 2-tick actuator delay shifts the applied torques by exactly two samples; on a 3 deg slope the feet's mean force balances gravity, i.e. it has m g cos(s) along
 // the slope's normal and m g sin(s) up the slope; the controller keeps the nominal model.
@@ -40,6 +41,7 @@ std::vector<Fault> SingleFaults() {
       {"leg_inertia_m30", [](WalkOptions* o) { o->plant.model_error.leg_inertia_scale = 0.7; }},
       {"leg_inertia_p30", [](WalkOptions* o) { o->plant.model_error.leg_inertia_scale = 1.3; }},
       {"friction_0_5", [](WalkOptions* o) { o->plant.contact.friction = 0.5; }},
+      {"friction_0_35", [](WalkOptions* o) { o->plant.contact.friction = 0.35; }},
       {"stiffness_x0_3", [](WalkOptions* o) { o->plant.contact.stiffness *= 0.3; }},
       {"stiffness_x3", [](WalkOptions* o) { o->plant.contact.stiffness *= 3.0; }},
       {"slope_up", [](WalkOptions* o) { Terrain::ParseSlope("up:3", &o->plant.terrain); }},
@@ -106,9 +108,10 @@ INSTANTIATE_TEST_SUITE_P(Matrix, SingleFault, ::testing::Combine(::testing::Rang
 // The class beyond the matrix's rows at 0.05 m/s on both states (4 s each): slopes of 5 deg up,
 // down, left and right (measured 2026-12-15 with 20 s runs of `run walk`: they walk at 0.05 and
 // 0.3 m/s on every state but right 5 deg at 0.3 m/s with the Mahony attitude); friction 0.6 with
-// the Mahony attitude (fell at 1.18 s before the slip detector), 0.55 and 0.45 (0.45-0.7 walk 20 s
-// at both speeds on every state since the slip detector, but 0.45 on Mahony at 0.05 m/s: 0.71 s). 3 ticks of delay are not in the class
-// yet: 0.3 m/s walks (ThreeTickDelay... below), 0.05 m/s falls; friction 0.4 and below falls
+// the Mahony attitude (fell at 1.18 s before the slip detector), 0.55, 0.45 on the Mahony attitude
+// (fell at 0.71 s before the start sway) and 0.4 (fell at 0.7-0.8 s before the start sway; 0.35-0.8
+// walk 20 s at both speeds on every state since). 3 ticks of delay are not in the class
+// yet: 0.05 m/s walks (ThreeTickDelay... below), 0.3 m/s falls; friction 0.3 falls
 // (KnownLimitsLowFriction).
 class FaultClass : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
@@ -118,7 +121,8 @@ std::vector<Fault> ClassFaults() {
       {"slope_down_5", [](WalkOptions* o) { Terrain::ParseSlope("down:5", &o->plant.terrain); }},
       {"slope_left_5", [](WalkOptions* o) { Terrain::ParseSlope("left:5", &o->plant.terrain); }},
       {"slope_right_5", [](WalkOptions* o) { Terrain::ParseSlope("right:5", &o->plant.terrain); }},
-      {"friction_0_45", [](WalkOptions* o) { o->plant.contact.friction = 0.45; }},
+      {"friction_0_4", [](WalkOptions* o) { o->plant.contact.friction = 0.4; }},
+      {"friction_0_45_mahony", [](WalkOptions* o) { o->plant.contact.friction = 0.45; o->attitude = "mahony"; }},
       {"friction_0_55", [](WalkOptions* o) { o->plant.contact.friction = 0.55; }},
       {"friction_0_6_mahony", [](WalkOptions* o) { o->plant.contact.friction = 0.6; o->attitude = "mahony"; }},
   };
@@ -167,23 +171,23 @@ TEST(FaultInjection, RightFiveDegreeSlopeOnTheMahonyAttitudeWalksAndTheGuardStay
               r.summary.max_abs_roll, r.summary.max_abs_pitch, r.summary.height_min);
 }
 
-// 3 ticks (6 ms) of actuator delay at 0.3 m/s on the estimated state (4 s): the soft gains alone
-// fell at 0.63 s; the persistent chatter's softer swing gains (joint_feedback.h) walk it. At
-// 0.05 m/s 3 ticks still fall (0.69-0.75 s, a known limit: the README's matrix section).
-TEST(FaultInjection, ThreeTickDelayWalksAtThirtyCentimetresPerSecondOnTheEstimatedState) {
+// 3 ticks (6 ms) of actuator delay at 0.05 m/s on the estimated state (4 s): with the joint
+// feedback's chatter guard off it falls (0.56 s); with it (joint_feedback.h) it walks since the
+// start sway (start_sway.h; before it this fell at 0.75 s while 0.3 m/s walked). At 0.3 m/s 3
+// ticks fall now (0.64-0.75 s, a known limit: the README's matrix section).
+TEST(FaultInjection, ThreeTickDelayWalksAtFiveCentimetresPerSecondOnTheEstimatedState) {
   WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
-  o.speed = 0.3;
   o.estimated_state = true;
   o.actuators.delay_samples = 3;
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_FALSE(r.summary.diverged) << r.summary.reason;
   EXPECT_EQ(r.summary.qp_failures, 0);
-  ExpectTorquesFiniteAndWithinLimits(r, o, "delay 3 at 0.3 m/s");
-  o.controller.joint_feedback.chatter_persist_s = 3600.0;  // the soft gains only: falls
+  ExpectTorquesFiniteAndWithinLimits(r, o, "delay 3 at 0.05 m/s");
+  o.controller.joint_feedback.chatter_threshold = 0.0;  // no guard: falls
   const WalkResult soft = RunWalk(o);
   EXPECT_TRUE(soft.summary.fell || soft.summary.diverged);
-  std::printf("[ measured ] delay 3, 0.3 m/s estimated: max |roll| %.4f, |pitch| %.4f rad; soft gains only: fell at %.3f s\n",
+  std::printf("[ measured ] delay 3, 0.05 m/s estimated: max |roll| %.4f, |pitch| %.4f rad; without the guard: fell at %.3f s\n",
               r.summary.max_abs_roll, r.summary.max_abs_pitch, soft.summary.duration_s);
 }
 
@@ -200,30 +204,53 @@ TEST(FaultInjection, TwoTickDelayFallsWithoutTheChatterGuard) {
   ExpectTorquesFiniteAndWithinLimits(delayed, o, "delay 2, no guard");
 }
 
-// The single-fault rows that fall at 0.05 m/s (robustness.yaml, measured): friction 0.35 (and
-// 0.4) slips at the first lift-off on either state (the CoM stands ~0.15 m beside the stance
-// foot: a point foot's force then needs friction ~0.15 / 0.37 = 0.4), before any step can be
-// narrowed. When the controller survives these, move them to SingleFaults().
-TEST(FaultInjection, KnownLimitsLowFriction) {
+// The start's sway (start_sway.h): before it, friction 0.35 (and 0.4) slid the stance foot at the
+// first lift-off on either state (the CoM stood 0.148 m beside it at 0.372 m: a point foot's force
+// then needs friction ~0.4) and fell at 0.7-0.8 s (SingleFaults' friction_0_35 walks with it).
+// Without the sway it still falls, within 1.5 s.
+TEST(FaultInjection, FrictionPointThreeFiveFallsWithoutTheStartSway) {
   for (bool estimated : {false, true}) {
     WalkOptions f = Walk(2.0);
     f.plant.contact.friction = 0.35;
     f.estimated_state = estimated;
+    f.controller.trunk.sway.shift = 0.0;
+    f.controller.trunk.sway.speed = 0.0;
     const WalkResult r = RunWalk(f);
-    EXPECT_TRUE(r.summary.fell) << "friction 0.35 walks now (" << estimated << "): make it a survivor";
-    ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.35");
+    EXPECT_TRUE(r.summary.fell) << "friction 0.35 walks without the sway (" << estimated << ")";
+    EXPECT_LT(r.summary.duration_s, 1.5);
+    ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.35, no sway");
   }
 }
 
-// The slip detector's mechanism (slip_detector.h): friction 0.5 on the estimated state slides the
-// stance foot from the first lift-off (0.33 s); without the detector the first step's catch lands
-// the foot up to 0.35 m beside the CoM and the walk falls within 1.5 s (measured 0.98 s), with it
-// the lateral clamp narrows to max_width_slip and the walk goes on (4 s). On the nominal ground it
-// never latches: the walk with it equals the one without it to the last bit.
+// Where the low-friction class ends (measured 2026-12-15, 20 s `run walk` at 0.05 and 0.3 m/s on
+// the three set-ups): 0.35 and above walk; 0.33 falls (0.95-1.0 s) but at 0.3 m/s on the true and
+// the estimated state; 0.3 falls on every set-up. The steady gait's feet land w = 0.12 m beside
+// the CoM (lateral_offset) with the CoM at 0.37 m: a stance asks ~0.33 of the ground at its ends,
+// and the slip-narrowed clamp (max_width_slip 0.135 m) does not go below that. When 0.3 walks,
+// move it to FaultClass.
+TEST(FaultInjection, KnownLimitsLowFriction) {
+  for (bool estimated : {false, true}) {
+    WalkOptions f = Walk(2.0);
+    f.plant.contact.friction = 0.3;
+    f.estimated_state = estimated;
+    const WalkResult r = RunWalk(f);
+    EXPECT_TRUE(r.summary.fell) << "friction 0.3 walks now (" << estimated << "): make it a survivor";
+    ExpectTorquesFiniteAndWithinLimits(r, f, "friction 0.3");
+  }
+}
+
+// The slip detector's mechanism (slip_detector.h), without the start sway (which lets friction
+// 0.5 walk without the detector): friction 0.5 on the estimated state slides the stance foot from
+// the first lift-off (0.33 s); without the detector the first step's catch lands the foot up to
+// 0.35 m beside the CoM and the walk falls within 1.5 s (measured 0.98 s), with it the lateral
+// clamp narrows to max_width_slip and the walk goes on (4 s). On the nominal ground it never
+// latches: the walk with it equals the one without it to the last bit.
 TEST(FaultInjection, SlipDetectorWalksFrictionHalfOnTheEstimatedStateAndLeavesTheNominalWalkAlone) {
   WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
   o.plant.contact.friction = 0.5;
   o.estimated_state = true;
+  o.controller.trunk.sway.shift = 0.0;
+  o.controller.trunk.sway.speed = 0.0;
   const WalkResult r = RunWalk(o);
   ASSERT_FALSE(r.summary.fell) << r.summary.reason;
   EXPECT_FALSE(r.summary.diverged) << r.summary.reason;
