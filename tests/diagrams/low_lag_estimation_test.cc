@@ -248,8 +248,11 @@ TEST_P(CompensatedPush, IsRecoveredAsSoon) {
 // and to the right at 5.1 s: the low-lag one fell from them while the proposed one recovered
 // until foot_placement.max_width went from 0.30 to 0.28 m (measured 0.54 against 1.39 s, 0.69
 // against 1.31 s).
+// Since the start's sway (start_sway.h, 2026-12-15) the walk reaches 5 s in another state: 75 N
+// forward at k_ext 0 recovers 38 ms later with the low-lag estimate (0.884 against 0.846 s): the
+// slack there is 0.05 s.
 INSTANTIATE_TEST_SUITE_P(ForwardAndLateral, CompensatedPush,
-                         ::testing::Values(PushCase{'x', "75", 0.0, 0.025}, PushCase{'y', "65", 0.0, 0.025},
+                         ::testing::Values(PushCase{'x', "75", 0.0, 0.05}, PushCase{'y', "65", 0.0, 0.025},
                                            PushCase{'x', "30", 1.0, 0.0}, PushCase{'y', "30", 1.0, 0.0},
                                            PushCase{'x', "40", 1.0, 0.2}, PushCase{'x', "-40", 1.0, 0.2, 0.1},
                                            PushCase{'x', "50", 1.0, 0.2, 0.1}, PushCase{'x', "-50", 1.0, 0.2, 0.2},

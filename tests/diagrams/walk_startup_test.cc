@@ -77,6 +77,7 @@ std::vector<StartCase> Cases() {
     out.push_back({"force:x:step:amp=-10", "", false, v});
   }
   out.push_back({"force:x:step:amp=-10", "", true, 0.0});
+  out.push_back({"force:x:step:amp=-10", "", true, 0.3});  // since the start's sway (below)
   return out;
 }
 
@@ -95,13 +96,18 @@ TEST(StartUnderLoad, WithoutTheSensedStartFiveNewtonsForwardFall) {
   EXPECT_LT(r.summary.fall_time_s, 2.0);
 }
 
-// Known limit (measured 2026-12-15 on main): compensated, -10 N backward at 0.3 m/s from t = 0
-// falls (0.80 s; 0.9 s with max_width 0.30), also with the foot placement's external-force shift
-// in full at once (ext_tau 0) and the joint feedback's chatter guard off. Asserted, so a fix shows.
-TEST(StartUnderLoad, KnownLimitTenNewtonsBackwardCompensatedAtWalkingSpeed) {
+// A known limit before the start's sway (start_sway.h): compensated, -10 N backward at 0.3 m/s
+// from t = 0 fell (0.80 s; 0.9 s with max_width 0.30), also with the foot placement's
+// external-force shift in full at once (ext_tau 0) and the joint feedback's chatter guard off.
+// With the sway it walks (a case of Cases()); without it, it still falls within 2 s.
+TEST(StartUnderLoad, TenNewtonsBackwardCompensatedAtWalkingSpeedFallsWithoutTheSway) {
   const StartCase c{"force:x:step:amp=-10", "", true, 0.3};
   WalkOptions o = StartOptions(c, 3.0);
-  EXPECT_TRUE(RunWalk(o).summary.fell) << Name(c) << " walks now: move it into Cases()";
+  o.controller.trunk.sway.shift = 0.0;
+  o.controller.trunk.sway.speed = 0.0;
+  const WalkSummary s = RunWalk(o).summary;
+  EXPECT_TRUE(s.fell) << Name(c) << " walks without the sway";
+  EXPECT_LT(s.fall_time_s, 2.0);
 }
 
 }  // namespace
