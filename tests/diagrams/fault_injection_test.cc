@@ -174,7 +174,8 @@ TEST(FaultInjection, RightFiveDegreeSlopeOnTheMahonyAttitudeWalksAndTheGuardStay
 // 3 ticks (6 ms) of actuator delay at 0.05 m/s on the estimated state (4 s): with the joint
 // feedback's chatter guard off it falls (0.56 s); with it (joint_feedback.h) it walks since the
 // start sway (start_sway.h; before it this fell at 0.75 s while 0.3 m/s walked). At 0.3 m/s 3
-// ticks fall now (0.64-0.75 s, a known limit: the README's matrix section).
+// ticks fall now on the true and the estimated state (0.75 s, 0.57 s; a known limit: the
+// README's matrix section).
 TEST(FaultInjection, ThreeTickDelayWalksAtFiveCentimetresPerSecondOnTheEstimatedState) {
   WalkOptions o = Walk(test::TestDuration(4.0, 3.0));
   o.estimated_state = true;
