@@ -53,9 +53,10 @@ TEST_P(StartUnderLoad, StartsAndWalksSixSeconds) {
   const WalkSummary& s = r.summary;
   ASSERT_FALSE(s.fell) << s.reason << " at " << s.fall_time_s << " s";
   // It walks at the command (an uncompensated load leaves a speed error that the foot
-  // placement's clamped integral cannot remove: -10 N backward measured -0.28 m/s at 0 m/s and
-  // 0.03 m/s at 0.3 m/s over these 6 s) and stays upright at its height.
-  EXPECT_NEAR(s.mean_speed_x, c.speed, c.compensation ? 0.1 : 0.35);
+  // placement's clamped integral cannot remove, largest in the first steps: -10 N backward
+  // measured, with the start's sway, -0.295 m/s at 0 m/s and +0.027 m/s at 0.3 m/s over these
+  // 6 s, -0.363 and -0.047 m/s over the sanitizer pass's 4 s) and stays upright at its height.
+  EXPECT_NEAR(s.mean_speed_x, c.speed, c.compensation ? 0.1 : 0.45);
   EXPECT_LE(s.max_abs_roll, 0.2);
   EXPECT_LE(s.max_abs_pitch, 0.2);
   EXPECT_LE(s.height_initial - s.height_min, 0.05);
