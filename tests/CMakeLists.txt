@@ -155,3 +155,4 @@ braver_add_tests(reports braver_reports GTest::gmock)
 
 # libFuzzer harnesses (BRAVER_FUZZ=ON) or, in every other build, their corpus replayed as tests.
 add_subdirectory(fuzz)
+add_subdirectory(docs)
