@@ -23,6 +23,7 @@ markdown_extensions:
   - pymdownx.superfences
   - pymdownx.snippets:
       base_path: ["."]           # CHANGELOG.md at the repository root (docs/changelog.md)
+      check_paths: true          # a missing snippet fails the build
 nav:
   - Home: index.md
   - Getting started: getting-started.md
