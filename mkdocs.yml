@@ -14,6 +14,8 @@ theme:
     - navigation.sections
     - navigation.top
     - content.code.annotate
+extra_css:
+  - stylesheets/extra.css
 markdown_extensions:
   - admonition
   - attr_list
