@@ -14,6 +14,7 @@
 #include "apps/sweep_command.h"
 #include "sweeps/local_pool.h"
 #include "sweeps/progress.h"
+#include "systems/estimators/observer_registry.h"
 #include "diagrams/observer_comparison.h"
 #include "diagrams/walk_loop.h"
 #include "diagrams/walk_run.h"
@@ -92,11 +93,12 @@ int ObserversScenario(const std::vector<std::string>& args) {
                "noise (eq. 32), every observer side by side; MSE and its variance over the runs (eq. 33).",
                "run observers");
   ObserverComparisonOptions o;
-  std::string out = "out/observers", observers = "proposed,lowlag,gm:200,gm:100,gm:50,gm:15,gm:5";
+  std::string out = "out/observers", observers;
+  for (const auto& obs : o.observers) observers += (observers.empty() ? "" : ",") + obs;  // Table I + lowlag
   app.add_option("--out", out, "output folder")->capture_default_str();
   app.add_option("--runs", o.runs, "number of runs (seeds first-seed, first-seed + 1, ...)")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--disturbance", o.disturbance, "the disturbance (one spec; its kind and axis choose the channel compared)")->capture_default_str();
-  app.add_option("--observers", observers, "observers side by side")->capture_default_str();
+  app.add_option("--observers", observers, "observers side by side, comma-separated specs: " + Observers().Forms(", "))->capture_default_str();
   app.add_option("--gyro-noise", o.gyro_noise, "gyro noise standard deviation, rad/s (eq. 32: 1)")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--duration", o.duration_s, "simulated time of each run, s")->capture_default_str()->check(CLI::Range(0.5, 600.0));
   app.add_option("--from", o.t0_s, "the MSE is taken after this time, s")->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -110,7 +112,7 @@ int ObserversScenario(const std::vector<std::string>& args) {
   AddEngineOption(app, &o.engine);
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.observers = SplitList(observers);
-  for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
+  for (const auto& obs : o.observers) Observers().Parse(obs);  // InputError on a bad name
   if (!(o.t0_s < o.duration_s)) throw InputError("--from must be before the end of the run (--duration)");
   if (validate) return 0;
   PrepareOutputFolder(out);

@@ -19,6 +19,7 @@
 #include "reports/reproduce_parts.h"
 #include "sweeps/local_pool.h"
 #include "sweeps/progress.h"
+#include "systems/estimators/observer_registry.h"
 #include "systems/framework/data_path.h"
 #include "systems/framework/input_error.h"
 
@@ -134,7 +135,7 @@ int ReproduceCommand(const std::vector<std::string>& args) {
                  "coarse one (at most 64 walks) this command computes");
   if (int rc = Parse(app, args); rc >= 0) return rc;
   for (const auto& e : SplitList(extra)) {
-    if (e == "proposed" || e.rfind("gm", 0) == 0) throw InputError("--extra-observers: '" + e + "' is one of the paper's own observers");
+    if (Observers().Parse(e).entry->paper) throw InputError("--extra-observers: '" + e + "' is one of the paper's own observers");
   }
   const PaperResults paper = LoadPaperResults();  // before the runs: a bad file fails now
   if (!push_map.empty() && !std::filesystem::exists(push_map + "/envelope.csv"))

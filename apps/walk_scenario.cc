@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "diagrams/push_recovery.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
+#include "systems/estimators/observer_registry.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/input_error.h"
 
@@ -90,15 +92,18 @@ int WalkScenario(const std::vector<std::string>& args) {
   bool validate = false;
   app.add_flag("--validate", validate, "check every flag and value (and the --config file) and exit 0 without running");
   std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
-  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner: proposed | lowlag | gm")
-      ->capture_default_str()->check(CLI::IsMember({"proposed", "lowlag", "gm"}));
-  app.add_option("--gm-cutoff", o.gm_cutoff_hz, "cut-off of the GM observer chosen by --estimator gm, Hz")->capture_default_str()->check(CLI::PositiveNumber);
+  const ObserverRegistry& registry = Observers();
+  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner (an observer spec: " + registry.Forms() + ")")
+      ->capture_default_str();
+  double gm_cutoff_hz = 10.0;
+  app.add_option("--gm-cutoff", gm_cutoff_hz, "with --estimator gm: its cut-off, Hz (the same as --estimator gm:HZ)")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--maf", maf, "the moving-average filter (eq. 18) of the proposed estimator: on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   app.add_option("--compensation", compensation, "feed the estimate to the trunk planner (eq. 21): on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   std::string observer_state = "estimated";
   app.add_option("--observer-state", observer_state, "the state the disturbance observers' model is evaluated at: estimated (IMU + leg odometry, proprioceptive) | controller (whatever --state gives)")->capture_default_str()->check(CLI::IsMember({"estimated", "controller"}));
   app.add_option("--state", state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
-  app.add_option("--observers", observers, "observers run side by side and logged, e.g. proposed,lowlag,gm:100,gm:10,gm:5,gm:1,gm:0.1")->capture_default_str();
+  app.add_option("--observers", observers, "observers run side by side and logged, comma-separated specs (" + registry.Forms() +
+                                               "), e.g. proposed,lowlag,gm:100,gm:10,gm:0.1; the observers:\n" + registry.Describe())->capture_default_str();
   app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
   AddEngineOption(app, &o.plant.engine);
   FaultFlags faults;
@@ -117,7 +122,10 @@ int WalkScenario(const std::vector<std::string>& args) {
   if (!urdf.empty()) o.plant.urdf_path = urdf;
   ApplyFaultFlags(faults, seed, &o);
   if (!config.empty()) LoadControllerConfig(config, &o.controller);
-  o.estimator = estimator;
+  std::ostringstream gm;  // --estimator gm --gm-cutoff HZ: the older spelling of gm:HZ
+  gm << "gm:" << gm_cutoff_hz;
+  o.estimator = estimator == "gm" ? gm.str() : estimator;
+  registry.Parse(o.estimator);  // InputError on a bad name
   o.moving_average = maf == "on";
   o.compensation = compensation == "on";
   o.estimated_state = state_source == "estimated";
@@ -125,7 +133,7 @@ int WalkScenario(const std::vector<std::string>& args) {
   o.imu.gyro_noise_stddev.setConstant(o.imu.gyro_noise_stddev[0]);
   o.imu.seed = seed;
   o.observers = SplitList(observers);
-  for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
+  for (const auto& obs : o.observers) registry.Parse(obs);  // InputError on a bad name
   if (validate) return 0;
   if (!graph.empty()) {
     CheckWritableFile(graph);

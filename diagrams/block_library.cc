@@ -3,6 +3,7 @@
 #include "diagrams/walk_telemetry.h"
 #include "plants/register_plant_blocks.h"
 #include "systems/controllers/register_controller_blocks.h"
+#include "systems/estimators/register_estimator_blocks.h"
 #include "systems/framework/register_framework_blocks.h"
 #include "systems/primitives/register_primitive_blocks.h"
 #include "systems/sensors/register_sensor_blocks.h"
@@ -20,6 +21,8 @@ BlockRegistry MakeBlockLibrary() {
                return std::make_unique<WalkTelemetry>(name, p.GetDouble("period", 0.002));
              });
   RegisterSensorBlocks(r);
+  RegisterEstimatorBlocks(r);
+  RegisterObserverBlocks(r, Observers());
   return r;
 }
 

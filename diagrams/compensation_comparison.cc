@@ -6,6 +6,7 @@
 
 #include "diagrams/estimate_error.h"
 #include "diagrams/observer_comparison.h"
+#include "systems/estimators/observer_registry.h"
 
 namespace braver {
 namespace {
@@ -22,11 +23,10 @@ std::vector<CompensationVariant> CompareCompensation(const CompensationCompariso
   for (int v = 0; v < 4; ++v) {
     WalkOptions w = o.walk;
     w.observers = {"proposed", gm.str(), "lowlag"};
-    w.gm_cutoff_hz = o.gm_cutoff_hz;
     w.compensation = v > 0;
-    w.estimator = v == 1 ? "gm" : v == 3 ? "lowlag" : "proposed";
+    w.estimator = v == 1 ? gm.str() : v == 3 ? "lowlag" : "proposed";
     CompensationVariant r;
-    r.name = v == 0 ? "off" : v == 1 ? ObserverName(gm.str()) : w.estimator;
+    r.name = v == 0 ? "off" : Observers().Parse(w.estimator).log_name;
     const std::string estimate = v == 0 ? "proposed" : r.name;
     const WalkResult result = RunWalk(w);
     const LogSink& log = *result.loop.log;

@@ -3,6 +3,7 @@
 #include "diagrams/estimate_error.h"
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
+#include "systems/estimators/observer_registry.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -20,7 +21,7 @@ ObserverComparison EmptyComparison(const ObserverComparisonOptions& o) {
   c.estimate_pattern = std::string(force ? "f_ext_" : "tau_ext_") + "%s_" + axis;
   c.truth_column = ObserverColumn(c.estimate_pattern, "true");
   c.unit = force ? "N" : "N m";
-  for (const auto& obs : o.observers) c.scores.push_back({ObserverName(obs), {}, 0.0, 0.0});
+  for (const auto& obs : o.observers) c.scores.push_back({Observers().Parse(obs).log_name, {}, 0.0, 0.0});
   return c;
 }
 

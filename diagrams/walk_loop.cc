@@ -1,8 +1,7 @@
 #include "diagrams/walk_loop.h"
 
-#include <cmath>
-#include <sstream>
 
+#include "diagrams/walk_log.h"
 #include "diagrams/walk_telemetry.h"
 #include "plants/disturbance_source.h"
 #include "solvers/dense_qp_solver.h"
@@ -21,8 +20,7 @@
 #include "systems/controllers/whole_body_planner.h"
 #include "systems/framework/diagram_builder.h"
 #include "systems/estimators/base_state_estimator.h"
-#include "systems/estimators/low_lag_estimator.h"
-#include "systems/estimators/proposed_estimator.h"
+#include "systems/estimators/observer_registry.h"
 #include "systems/primitives/constant.h"
 #include "systems/primitives/piecewise_linear_source.h"
 #include "systems/sensors/encoder_stuck.h"
@@ -99,75 +97,175 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   return b.Build();
 }
 
-double ObserverCutoff(const std::string& observer) {
-  if (observer == "proposed" || observer == "lowlag") return 0.0;
-  if (observer.rfind("gm:", 0) == 0) {
-    try {
-      size_t used = 0;
-      const double f = std::stod(observer.substr(3), &used);
-      if (used == observer.size() - 3 && f > 0.0 && std::isfinite(f)) return f;
-    } catch (const std::exception&) {
-    }
-  }
-  throw InputError("unknown observer '" + observer + "'; use proposed, lowlag or gm:<cut-off in Hz> (e.g. gm:10)");
-}
-
-std::string ObserverName(const std::string& observer) {
-  return ObserverCutoff(observer) == 0.0 ? observer : "gm" + observer.substr(3);
-}
-
 namespace {
 
-// The torso position and velocity of a RobotState, for the log.
-class StatePv final : public System {
- public:
-  StatePv(std::string name, double period) : System(std::move(name)) {
-    DeclarePeriod(period);
-    in_ = DeclareInput<RobotState>("state");
-    out_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("pv", "m, m/s", &StatePv::Calc, {in_.index});
-  }
-  std::string kind() const override { return "StatePv"; }
-  InputPort<RobotState> in_;
-  OutputPort<Eigen::Matrix<double, 6, 1>> out_;
+using V6 = Eigen::Matrix<double, 6, 1>;
 
- private:
-  void Calc(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
-    const RobotState& x = c.input(in_);
-    *out << x.q.head<3>(), x.v.segment<3>(3);
+// The controller's model: the nominal URDF, whatever model error the plant simulates.
+std::unique_ptr<RobotModel> ControllerModel(const WalkOptions& o, const PlantConfig& pc, const BraverPlant& plant) {
+  if (o.model_urdf_path.empty() && pc.model_error.identity()) return std::make_unique<RobotModel>(plant.model());
+  const std::string& path = !o.model_urdf_path.empty() ? o.model_urdf_path : pc.urdf_path.empty() ? UrdfModel::BraverUrdfPath() : pc.urdf_path;
+  auto model = std::make_unique<RobotModel>(UrdfModel::FromFile(path));
+  if (model->joint_names() != plant.model().joint_names()) {
+    throw InputError("the controller's URDF " + path + " and the plant's " + plant.model().source() +
+                     " have different joints: a model error may change masses and inertias, not the robot's structure");
   }
-};
-
-// The attitude and angular velocity of a RobotState: roll, pitch, yaw (ZYX, rad) of its
-// quaternion and its angular velocity (rad/s, world): what the controller receives.
-class StateAttitude final : public System {
- public:
-  StateAttitude(std::string name, double period) : System(std::move(name)) {
-    DeclarePeriod(period);
-    in_ = DeclareInput<RobotState>("state");
-    out_ = DeclareOutput<Eigen::Matrix<double, 6, 1>>("attitude", "rad, rad/s", &StateAttitude::Calc, {in_.index});
-  }
-  std::string kind() const override { return "StateAttitude"; }
-  InputPort<RobotState> in_;
-  OutputPort<Eigen::Matrix<double, 6, 1>> out_;
-
- private:
-  void Calc(const Context& c, Eigen::Matrix<double, 6, 1>* out) const {
-    const RobotState& x = c.input(in_);
-    *out << RollPitchYaw(x.q[3], x.q[4], x.q[5], x.q[6]), x.v.head<3>();
-  }
-};
-
-// A system name from an observer's log name ('.' is not allowed in system names).
-std::string SystemName(std::string name) {
-  for (char& c : name)
-    if (c == '.') c = '_';
-  return name;
+  return model;
 }
 
-std::vector<std::string> Cols(const std::string& prefix, std::initializer_list<const char*> names) {
-  std::vector<std::string> v;
-  for (const char* n : names) v.push_back(prefix + n);
-  return v;
+// The velocity command: a constant, or (t, v_x) knots interpolated linearly (the lateral speed
+// and yaw rate stay constant).
+System& AddCommand(DiagramBuilder& b, const WalkOptions& o, double T) {
+  if (o.speed_profile.empty()) return b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, o.yaw_rate), T);
+  std::vector<double> times;
+  std::vector<Eigen::Vector3d> values;
+  for (const Eigen::Vector2d& k : o.speed_profile) {
+    times.push_back(k.x());
+    values.emplace_back(k.y(), o.lateral_speed, o.yaw_rate);
+  }
+  return b.Add<PiecewiseLinearSource<3>>("velocity_command", times, values, T);
+}
+
+// What the blocks of one walk share while it is wired.
+struct Wiring {
+  DiagramBuilder& b;
+  const WalkOptions& o;
+  const RobotModel& model;
+  const BraverPlant& plant;
+  const System& controller;
+  LogSink& log;
+  double T;
+};
+
+// The sensors' outputs after their faults, as the estimators read them.
+struct Sensing {
+  OutputPort<ImuSample> imu;
+  const BaseStateEstimator* base = nullptr;
+  OutputPort<ModelView> observer_model;  // where the observers' model is evaluated
+};
+
+// The Mahony attitude filter on the IMU `in` (after its faults); its input, health and bias are
+// logged. Returns the IMU sample with the filter's orientation.
+OutputPort<ImuSample> AddAttitudeFilter(Wiring& w, OutputPort<ImuSample> in, const MahonyFilter** attitude_filter) {
+  auto& b = w.b;
+  OutputPort<ImuSample> out = in;
+  MahonyFilterConfig mc = w.o.mahony;
+  mc.period_s = w.T;
+  mc.gravity = w.o.imu.gravity;
+  auto& attitude = b.Add<MahonyFilter>("attitude_filter", mc);
+  *attitude_filter = &attitude;
+  b.Connect(out, attitude.imu_in());
+  std::vector<std::string> imu_cols, imu_units;  // what the filter gets (after the dropout)
+  for (int i = 0; i < 10; ++i) {
+    imu_cols.push_back(std::string("imu_") + kImuLogSuffixes[i]);
+    imu_units.push_back(kImuLogUnits[i]);
+  }
+  b.Connect(out, w.log.AddChannel<ImuSample>("imu", imu_cols, imu_units));
+  b.Connect(attitude.health(), w.log.AddChannel<EstimatorHealth>("health_attitude", {"attitude_valid", "attitude_bad_samples", "attitude_singular"}));
+  b.Connect(attitude.bias(), w.log.AddChannel<Eigen::Vector3d>("attitude_bias", {"attitude_bias_x", "attitude_bias_y", "attitude_bias_z"},
+                                                               {"rad/s", "rad/s", "rad/s"}));
+  return attitude.imu();
+}
+
+// Sensors, their faults and the base state estimator (IMU + leg odometry); connects the state
+// the controller reads.
+Sensing AddSensing(Wiring& w) {
+  auto& b = w.b;
+  // The encoders are added right after the IMU, before the IMU's faults and filter (the order
+  // of the blocks in the diagram and its graph).
+  const MahonyFilter* attitude_filter = nullptr;
+  JointEncodersConfig enc_config = w.o.encoders;
+  enc_config.period_s = w.T;
+  auto& imu = b.Add<ImuModel>("imu", w.o.imu);
+  auto& encoders = b.Add<JointEncoders>("encoders", enc_config);
+  b.Connect(w.plant.torso(), imu.torso());
+  b.Connect(w.plant.state(), encoders.state());
+  OutputPort<ImuSample> imu_out = imu.sample();
+  if (w.o.imu_nan_start_s >= 0.0) {
+    auto& dropout = b.Add<ImuDropout>("imu_dropout", w.o.imu_nan_start_s, w.o.imu_nan_duration_s, w.T);
+    b.Connect(imu_out, dropout.in());
+    imu_out = dropout.out();
+  }
+  if (w.o.attitude == "mahony") imu_out = AddAttitudeFilter(w, imu_out, &attitude_filter);
+  OutputPort<JointSample> joints_out = encoders.sample();
+  if (w.o.encoder_stuck_joint >= 0) {
+    auto& stuck = b.Add<EncoderStuck>("encoder_stuck", w.o.encoder_stuck_joint, w.o.encoder_stuck_start_s, w.o.encoder_stuck_duration_s, w.T);
+    b.Connect(joints_out, stuck.in());
+    joints_out = stuck.out();
+  }
+  auto& base = b.Add<BaseStateEstimator>("base_state_estimator", w.model);
+  if (attitude_filter) b.Connect(base.state(), attitude_filter->state_in());  // the velocity aid
+  b.Connect(imu_out, base.imu());
+  b.Connect(joints_out, base.joints());
+  b.Connect(base.health(), w.log.AddChannel<EstimatorHealth>("health_base", {"base_est_valid", "base_est_bad_samples", "base_est_singular"}));
+  b.Connect(w.controller.GetOutput<GaitState>("gait"), base.gait());
+  b.Connect(w.o.estimated_state ? base.state() : w.plant.state(), w.controller.GetInput<RobotState>("state"));
+  Sensing s{imu_out, &base, w.controller.GetOutput<ModelView>("model")};
+  // The observers' model: at the estimated state (proprioceptive), shared with the controller
+  // when the controller reads the estimate too.
+  if (!w.o.estimated_state && !w.o.observers_on_controller_state) {
+    // Its own copy of the model: the diagram outlives `loop.model` (the catalog keeps only the diagram).
+    auto& rm = b.Add<RobotModelBlock>("observer_model", w.model.urdf(), w.T);
+    b.Connect(base.state(), rm.state());
+    s.observer_model = rm.model();
+  }
+  return s;
+}
+
+// The observers of `o.observers` (and the chosen one, appended when not listed), side by side on
+// the same signals (observer_registry.h). The chosen estimate is the gait's start load and, with
+// compensation, the trunk planner's W_ext (eq. 21).
+std::vector<WalkLogObserver> AddObservers(Wiring& w, const Sensing& s, std::vector<std::string>* names) {
+  const ObserverRegistry& registry = Observers();
+  const ObserverChoice chosen = registry.Parse(w.o.estimator);
+  std::vector<ObserverChoice> choices;
+  for (const auto& spec : w.o.observers) {
+    ObserverChoice c = registry.Parse(spec);
+    for (const auto& prior : choices)
+      if (prior.log_name == c.log_name) throw InputError("observer '" + spec + "' listed twice (as '" + prior.spec + "')");
+    choices.push_back(std::move(c));
+  }
+  bool have_chosen = false;
+  for (const auto& c : choices) have_chosen = have_chosen || c.log_name == chosen.log_name;
+  if (!have_chosen) choices.push_back(chosen);
+  ObserverSetup setup;
+  setup.period_s = w.T;
+  setup.gait_cycle_s = w.o.controller.gait.cycle_s;
+  setup.gyro_noise_stddev = w.o.imu.gyro_noise_stddev.maxCoeff();
+  setup.moving_average = w.o.moving_average;
+  std::vector<WalkLogObserver> out;
+  for (const auto& c : choices) {
+    names->push_back(c.log_name);
+    auto& e = w.b.Add(registry.Build(c, setup));
+    w.b.Connect(s.observer_model, e.GetInput<ModelView>("model"));
+    w.b.Connect(w.controller.GetOutput<V6>("tau"), e.GetInput<V6>("tau"));
+    w.b.Connect(w.controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
+    if (c.entry->reads_imu) w.b.Connect(s.imu, e.GetInput<ImuSample>("imu"));
+    if (c.log_name == chosen.log_name) {
+      // The gait's start senses the chosen estimate's load whether or not it is compensated.
+      w.b.Connect(e.GetOutput<V6>("wrench"), w.controller.GetInput<V6>("load"));
+      if (w.o.compensation) w.b.Connect(e.GetOutput<V6>("wrench"), w.controller.GetInput<V6>("external_wrench"));
+    }
+    out.push_back({c.log_name, &e, c.entry->health_port});
+  }
+  return out;
+}
+
+// Between the controller and the plant: the identity, or the actuator model (delay, noise,
+// torque limit), whose output is logged as tau_applied_<joint>.
+void AddActuators(Wiring& w) {
+  if (w.o.actuators.identity()) {
+    w.b.Connect(w.controller.GetOutput<V6>("tau"), w.plant.tau());
+    return;
+  }
+  ActuatorModelConfig ac = w.o.actuators;
+  ac.period_s = w.T;
+  auto& actuators = w.b.Add<ActuatorModel>("actuators", ac, Vector6d(w.model.effort_limits().tail<6>()));
+  w.b.Connect(w.controller.GetOutput<V6>("tau"), actuators.command());
+  w.b.Connect(actuators.tau(), w.plant.tau());
+  std::vector<std::string> cols;
+  for (const auto& n : w.model.joint_names()) cols.push_back("tau_applied_" + n);
+  w.b.Connect(actuators.tau(), w.log.AddChannel<V6>("tau_applied", cols, std::vector<std::string>(6, "N m")));
 }
 
 }  // namespace
@@ -180,167 +278,25 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   PlantConfig pc = o.plant;
   if (pc.initial_joint_positions.size() == 0) pc.initial_joint_positions = BraverNominalStance();
   auto& plant = b.Add<BraverPlant>("plant", pc, T);
-  // The controller's model: the nominal URDF, whatever model error the plant simulates.
-  if (o.model_urdf_path.empty() && pc.model_error.identity()) {
-    loop.model = std::make_unique<RobotModel>(plant.model());
-  } else {
-    const std::string& path = !o.model_urdf_path.empty() ? o.model_urdf_path : pc.urdf_path.empty() ? UrdfModel::BraverUrdfPath() : pc.urdf_path;
-    loop.model = std::make_unique<RobotModel>(UrdfModel::FromFile(path));
-    if (loop.model->joint_names() != plant.model().joint_names()) {
-      throw InputError("the controller's URDF " + path + " and the plant's " + plant.model().source() +
-                       " have different joints: a model error may change masses and inertias, not the robot's structure");
-    }
-  }
+  loop.model = ControllerModel(o, pc, plant);
   if (o.attitude != "exact" && o.attitude != "mahony") throw InputError("unknown attitude source '" + o.attitude + "'; valid: exact, mahony");
   auto& controller = b.Add(BuildWalkingController(*loop.model, o.controller, o.qp_solver));
-  System* command_block = nullptr;
-  if (o.speed_profile.empty()) {
-    command_block = &b.Add<Constant<3>>("velocity_command", Eigen::Vector3d(o.speed, o.lateral_speed, o.yaw_rate), T);
-  } else {  // (t, v_x) knots, interpolated linearly; the lateral speed and yaw rate stay constant
-    std::vector<double> times;
-    std::vector<Eigen::Vector3d> values;
-    for (const Eigen::Vector2d& k : o.speed_profile) {
-      times.push_back(k.x());
-      values.emplace_back(k.y(), o.lateral_speed, o.yaw_rate);
-    }
-    command_block = &b.Add<PiecewiseLinearSource<3>>("velocity_command", times, values, T);
-  }
-  System& command = *command_block;
+  System& command = AddCommand(b, o, T);
   auto& disturbance = b.Add<DisturbanceSource>("disturbance", o.disturbances, T);
   auto& telemetry = b.Add<WalkTelemetry>("telemetry", T);
   auto& log = b.Add<LogSink>("log", o.log_period_s, o.duration_s);
+  Wiring w{b, o, *loop.model, plant, controller, log, T};
 
-  using V6 = Eigen::Matrix<double, 6, 1>;
-  struct Estimator {
-    std::string name;
-    const System* system;
-    bool front_end;
-  };
-  std::vector<Estimator> estimators;
-  const BaseStateEstimator* base_ptr = nullptr;
+  WalkLogSources sources;
   if (!o.sensors) {
     b.Connect(plant.state(), controller.GetInput<RobotState>("state"));
   } else {
-  // Sensors, base state estimation, disturbance observers.
-  auto& imu = b.Add<ImuModel>("imu", o.imu);
-  JointEncodersConfig enc_config = o.encoders;
-  enc_config.period_s = T;
-  auto& encoders = b.Add<JointEncoders>("encoders", enc_config);
-  b.Connect(plant.torso(), imu.torso());
-  b.Connect(plant.state(), encoders.state());
-  OutputPort<ImuSample> imu_out = imu.sample();
-  if (o.imu_nan_start_s >= 0.0) {
-    auto& dropout = b.Add<ImuDropout>("imu_dropout", o.imu_nan_start_s, o.imu_nan_duration_s, T);
-    b.Connect(imu_out, dropout.in());
-    imu_out = dropout.out();
-  }
-  const MahonyFilter* attitude_filter = nullptr;
-  if (o.attitude == "mahony") {
-    MahonyFilterConfig mc = o.mahony;
-    mc.period_s = T;
-    mc.gravity = o.imu.gravity;
-    auto& attitude = b.Add<MahonyFilter>("attitude_filter", mc);
-    attitude_filter = &attitude;
-    b.Connect(imu_out, attitude.imu_in());
-    std::vector<std::string> imu_cols, imu_units;  // what the filter gets (after the dropout)
-    for (int i = 0; i < 10; ++i) {
-      imu_cols.push_back(std::string("imu_") + kImuLogSuffixes[i]);
-      imu_units.push_back(kImuLogUnits[i]);
-    }
-    b.Connect(imu_out, log.AddChannel<ImuSample>("imu", imu_cols, imu_units));
-    imu_out = attitude.imu();
-    b.Connect(attitude.health(), log.AddChannel<EstimatorHealth>("health_attitude", {"attitude_valid", "attitude_bad_samples", "attitude_singular"}));
-    b.Connect(attitude.bias(), log.AddChannel<Eigen::Vector3d>("attitude_bias", {"attitude_bias_x", "attitude_bias_y", "attitude_bias_z"},
-                                                               {"rad/s", "rad/s", "rad/s"}));
-  }
-  OutputPort<JointSample> joints_out = encoders.sample();
-  if (o.encoder_stuck_joint >= 0) {
-    auto& stuck = b.Add<EncoderStuck>("encoder_stuck", o.encoder_stuck_joint, o.encoder_stuck_start_s, o.encoder_stuck_duration_s, T);
-    b.Connect(joints_out, stuck.in());
-    joints_out = stuck.out();
-  }
-  auto& base = b.Add<BaseStateEstimator>("base_state_estimator", *loop.model);
-  base_ptr = &base;
-  if (attitude_filter) b.Connect(base.state(), attitude_filter->state_in());  // the velocity aid
-  b.Connect(imu_out, base.imu());
-  b.Connect(joints_out, base.joints());
-  b.Connect(base.health(), log.AddChannel<EstimatorHealth>("health_base", {"base_est_valid", "base_est_bad_samples", "base_est_singular"}));
-  b.Connect(controller.GetOutput<GaitState>("gait"), base.gait());
-  b.Connect(o.estimated_state ? base.state() : plant.state(), controller.GetInput<RobotState>("state"));
-  // The observers' model: at the estimated state (proprioceptive), shared with the controller
-  // when the controller reads the estimate too.
-  OutputPort<ModelView> observer_model = controller.GetOutput<ModelView>("model");
-  if (!o.estimated_state && !o.observers_on_controller_state) {
-    // Its own copy of the model: the diagram outlives `loop.model` (the catalog keeps only the diagram).
-    auto& rm = b.Add<RobotModelBlock>("observer_model", loop.model->urdf(), T);
-    b.Connect(base.state(), rm.state());
-    observer_model = rm.model();
-  }
-
-  std::vector<std::string> observers = o.observers;
-  const std::string chosen = o.estimator != "gm" ? o.estimator : "gm:" + [&] {
-    std::ostringstream s;
-    s << o.gm_cutoff_hz;
-    return s.str();
-  }();
-  if (o.estimator != "proposed" && o.estimator != "lowlag" && o.estimator != "gm")
-    throw InputError("unknown estimator '" + o.estimator + "'; valid: proposed, lowlag, gm");
-  bool have_chosen = false;
-  for (const auto& obs : observers) have_chosen = have_chosen || ObserverName(obs) == ObserverName(chosen);
-  if (!have_chosen) observers.push_back(chosen);
-  for (const auto& obs : observers) {
-    const std::string name = ObserverName(obs);
-    for (const auto& n : loop.observer_names)
-      if (n == name) throw InputError("observer '" + obs + "' listed twice");
-    loop.observer_names.push_back(name);
-    std::unique_ptr<Diagram> est;
-    // The Kalman filter's gyro noise R follows the IMU's when that is larger (eq. 32's test);
-    // eq. 18's window and the low-lag tables follow the controller's gait cycle.
-    auto front = [&](auto c) {
-      c.period_s = T;
-      c.kf.gyro_noise = std::max(c.kf.gyro_noise, o.imu.gyro_noise_stddev.maxCoeff());
-      c.gait_cycle_s = o.controller.gait.cycle_s;
-      return c;
-    };
-    if (obs == "proposed") {
-      DisturbanceEstimatorConfig c = front(DisturbanceEstimatorConfig{});
-      c.moving_average = o.moving_average;
-      est = BuildDisturbanceEstimator(c, SystemName(name));
-    } else if (obs == "lowlag") {
-      est = BuildLowLagEstimator(front(LowLagEstimatorConfig{}), SystemName(name));
-    } else {
-      BaselineEstimatorConfig c;
-      c.period_s = T;
-      c.observer.cutoff_hz = ObserverCutoff(obs);
-      est = BuildBaselineEstimator(c, SystemName(name));
-    }
-    auto& e = b.Add(std::move(est));
-    b.Connect(observer_model, e.GetInput<ModelView>("model"));
-    b.Connect(controller.GetOutput<Eigen::Matrix<double, 6, 1>>("tau"), e.GetInput<Eigen::Matrix<double, 6, 1>>("tau"));
-    b.Connect(controller.GetOutput<GaitState>("gait"), e.GetInput<GaitState>("gait"));
-    const bool front_end = ObserverCutoff(obs) == 0.0;  // proposed, lowlag: the IMU-based front end
-    if (front_end) b.Connect(imu_out, e.GetInput<ImuSample>("imu"));
-    // The gait's start senses the chosen estimate's load whether or not it is compensated.
-    if (name == ObserverName(chosen)) b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("load"));
-    if (o.compensation && name == ObserverName(chosen)) {
-      b.Connect(e.GetOutput<Eigen::Matrix<double, 6, 1>>("wrench"), controller.GetInput<Eigen::Matrix<double, 6, 1>>("external_wrench"));
-    }
-    estimators.push_back({name, &e, front_end});
-  }
+    const Sensing s = AddSensing(w);
+    sources.observers = AddObservers(w, s, &loop.observer_names);
+    sources.base = s.base;
   }
   b.Connect(command.GetOutput<Eigen::Vector3d>("y"), controller.GetInput<Eigen::Vector3d>("command"));
-  if (o.actuators.identity()) {
-    b.Connect(controller.GetOutput<V6>("tau"), plant.tau());
-  } else {
-    ActuatorModelConfig ac = o.actuators;
-    ac.period_s = T;
-    auto& actuators = b.Add<ActuatorModel>("actuators", ac, Vector6d(loop.model->effort_limits().tail<6>()));
-    b.Connect(controller.GetOutput<V6>("tau"), actuators.command());
-    b.Connect(actuators.tau(), plant.tau());
-    std::vector<std::string> cols;
-    for (const auto& n : loop.model->joint_names()) cols.push_back("tau_applied_" + n);
-    b.Connect(actuators.tau(), log.AddChannel<V6>("tau_applied", cols, std::vector<std::string>(6, "N m")));
-  }
+  AddActuators(w);
   b.Connect(disturbance.wrench(), plant.wrench());
   b.Connect(plant.state(), telemetry.state());
   b.Connect(plant.contact(), telemetry.contact());
@@ -348,59 +304,15 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
   b.Connect(controller.GetOutput<BodyReference>("body"), telemetry.body());
   b.Connect(controller.GetOutput<GaitState>("gait"), telemetry.gait());
 
-  const auto& names = loop.model->joint_names();
-  std::vector<std::string> jq, jqd, tau_cols, rad, rads, nm;
-  for (const auto& n : names) {
-    jq.push_back("q_" + n);
-    jqd.push_back("qd_" + n);
-    tau_cols.push_back("tau_" + n);
-    rad.push_back("rad");
-    rads.push_back("rad/s");
-    nm.push_back("N m");
-  }
-  std::vector<std::string> joint_cols = jq, joint_units = rad;
-  joint_cols.insert(joint_cols.end(), jqd.begin(), jqd.end());
-  joint_units.insert(joint_units.end(), rads.begin(), rads.end());
-  b.Connect(telemetry.base(), log.AddChannel<Eigen::Matrix<double, 9, 1>>(
-                                  "base", {"base_x", "base_y", "base_z", "roll", "pitch", "yaw", "base_vx", "base_vy", "base_vz"},
-                                  {"m", "m", "m", "rad", "rad", "rad", "m/s", "m/s", "m/s"}));
-  b.Connect(telemetry.joints(), log.AddChannel<Eigen::Matrix<double, 12, 1>>("joints", joint_cols, joint_units));
-  b.Connect(telemetry.grf(), log.AddChannel<V6>("grf", {"grf_left_x", "grf_left_y", "grf_left_z", "grf_right_x", "grf_right_y", "grf_right_z"},
-                                                {"N", "N", "N", "N", "N", "N"}));
-  b.Connect(controller.GetOutput<V6>("tau"), log.AddChannel<V6>("tau", tau_cols, nm));
-  b.Connect(telemetry.feet(), log.AddChannel<V6>("feet", {"foot_left_x", "foot_left_y", "foot_left_z", "foot_right_x", "foot_right_y", "foot_right_z"},
-                                                  {"m", "m", "m", "m", "m", "m"}));
-  b.Connect(telemetry.com_des(), log.AddChannel<Eigen::Vector3d>("com_des", {"com_des_x", "com_des_y", "com_des_z"}, {"m", "m", "m"}));
-  b.Connect(telemetry.gait_flags(), log.AddChannel<Eigen::Vector4d>("gait", {"phase_left", "phase_right", "contact_left", "contact_right"}));
-  b.Connect(telemetry.com(), log.AddChannel<Eigen::Vector3d>("com", {"com_x", "com_y", "com_z"}, {"m", "m", "m"}));
-  if (pc.cart.enabled) b.Connect(telemetry.cart(), log.AddChannel<Eigen::Vector4d>("cart", {"cart_x", "cart_y", "cart_z", "rope_tension"}, {"m", "m", "m", "N"}));
-  if (pc.box.enabled) b.Connect(telemetry.box(), log.AddChannel<Eigen::Matrix<double, 1, 1>>("box", {"box_attached"}));
-  b.Connect(disturbance.wrench(), log.AddChannel<V6>("disturbance", {"dist_fx", "dist_fy", "dist_fz", "dist_tx", "dist_ty", "dist_tz"},
-                                                     {"N", "N", "N", "N m", "N m", "N m"}));
-  // Estimates against the truth.
-  using V3 = Eigen::Vector3d;
-  if (o.sensors) {
-  b.Connect(plant.external_wrench(), log.AddChannel<V6>("ext_true", {"f_ext_true_x", "f_ext_true_y", "f_ext_true_z", "tau_ext_true_x",
-                                                                    "tau_ext_true_y", "tau_ext_true_z"},
-                                                        {"N", "N", "N", "N m", "N m", "N m"}));
-  for (const auto& [name, e, front_end] : estimators) {
-    b.Connect(e->GetOutput<V3>("f_ext"), log.AddChannel<V3>("f_" + SystemName(name), Cols("f_ext_" + name + "_", {"x", "y", "z"}), {"N", "N", "N"}));
-    b.Connect(e->GetOutput<V3>("tau_ext"), log.AddChannel<V3>("tau_" + SystemName(name), Cols("tau_ext_" + name + "_", {"x", "y", "z"}), {"N m", "N m", "N m"}));
-    b.Connect(e->GetOutput<EstimatorHealth>(front_end ? "f_ext_health" : "observer_health"),
-              log.AddChannel<EstimatorHealth>("health_" + SystemName(name), Cols(name + "_", {"valid", "bad_samples", "singular"})));
-    if (name == loop.observer_names.front()) {
-      b.Connect(e->GetOutput<V6>("forces"), log.AddChannel<V6>("grf_est", Cols("grf_est_", {"left_x", "left_y", "left_z", "right_x", "right_y", "right_z"}),
-                                                                {"N", "N", "N", "N", "N", "N"}));
-    }
-  }
-  auto& pv = b.Add<StatePv>("state_estimate", T);
-  b.Connect(base_ptr->state(), pv.in_);
-  b.Connect(pv.out_, log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
-  auto& att = b.Add<StateAttitude>("state_estimate_attitude", T);
-  b.Connect(base_ptr->state(), att.in_);
-  b.Connect(att.out_, log.AddChannel<V6>("base_est_attitude", Cols("base_est_", {"roll", "pitch", "yaw", "wx", "wy", "wz"}),
-                                         {"rad", "rad", "rad", "rad/s", "rad/s", "rad/s"}));
-  }
+  sources.plant = &plant;
+  sources.controller = &controller;
+  sources.telemetry = &telemetry;
+  sources.disturbance = &disturbance;
+  sources.joint_names = loop.model->joint_names();
+  sources.cart = pc.cart.enabled;
+  sources.box = pc.box.enabled;
+  sources.period_s = T;
+  WireWalkLog(b, log, sources);
   if (o.extend) o.extend(b);
   loop.diagram = b.Build();
   loop.plant = &plant;
@@ -412,4 +324,3 @@ WalkLoop BuildWalkLoop(const WalkOptions& o) {
 }
 
 }  // namespace braver
-

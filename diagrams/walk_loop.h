@@ -46,9 +46,10 @@ struct WalkOptions {
   // `compensation` is on.
   bool sensors = true;               // false: the bare loop of Fig. 2 (no IMU, encoders, estimators)
   ImuConfig imu;                     // noise, bias, seed (noiseless by default)
-  std::vector<std::string> observers = {"proposed"};  // "proposed", "lowlag", "gm:<cutoff Hz>" (e.g. gm:10)
-  std::string estimator = "proposed";                  // proposed | lowlag | gm
-  double gm_cutoff_hz = 10.0;        // cut-off of the GM observer chosen by `estimator`
+  // Observer specs "name[:param...]" of the observer registry (systems/estimators/observer_registry.h):
+  // "proposed", "lowlag", "gm:<cut-off Hz>" (e.g. gm:10), or any observer a program registered.
+  std::vector<std::string> observers = {"proposed"};
+  std::string estimator = "proposed";  // the observer spec whose estimate is W_ext (appended to `observers` if absent)
   bool moving_average = true;        // eq. 18 in the proposed estimator
   bool compensation = false;         // feed the chosen estimate to the trunk planner (eq. 21)
   bool estimated_state = false;      // the controller reads the base state estimator, not the truth
@@ -89,13 +90,6 @@ struct WalkLoop {
   OutputPort<JointCommand> command;             // tau^cmd and the QP failure counts
   std::vector<std::string> observer_names;      // log names: proposed, gm100, gm0.1, ...
 };
-
-// "gm:10" -> 10 (Hz); "proposed", "lowlag" -> 0 (no cut-off: the front end of eqs. 2-17 with
-// eq. 18, or with the gait noise cancellers of low_lag_estimator.h); anything else is an
-// InputError listing the forms.
-double ObserverCutoff(const std::string& observer);
-// The log name of an observer: "proposed", "lowlag" or "gm<cutoff as written>" ("gm:0.1" -> "gm0.1").
-std::string ObserverName(const std::string& observer);
 
 // The controller alone as a diagram "controller" with inputs state (RobotState),
 // external_wrench (Vector<6>, W_ext, default 0), command (Vector<3>: vx, vy m/s, yaw rate

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 #include "diagrams/controller_config_file.h"
 #include "diagrams/fault_summary.h"
@@ -15,6 +16,7 @@
 #include "python/bindings.h"
 #include "python/port_values.h"
 #include "python/py_simulator.h"
+#include "systems/estimators/observer_registry.h"
 #include "systems/framework/input_error.h"
 
 namespace braver::python {
@@ -29,9 +31,10 @@ const char* kWalkArgs = R"(Keyword arguments (the flags of `braver run walk`, sa
                           'torque:x:sine:amp=2.5:period=2', 'force:x:pulse:amp=60:start=5:duration=0.1'
                           (world axes, at the torso CoM; N or N m, s)
     loads=[]              props: 'cart[:mass=7]', 'box[:mass=2][:start=5][:duration=10]'
-    observers=['proposed']  observers run side by side and logged: 'proposed', 'lowlag', 'gm:<cut-off Hz>'
-    estimator='proposed'  the one feeding W_ext to the trunk planner: 'proposed' | 'lowlag' | 'gm'
-    gm_cutoff=10.0        cut-off of the GM observer chosen by estimator='gm', Hz
+    observers=['proposed']  observers run side by side and logged: observer specs of the observer
+                          registry, 'proposed', 'lowlag', 'gm:<cut-off Hz>' (braver.observers() lists them)
+    estimator='proposed'  the one feeding W_ext to the trunk planner: an observer spec, e.g. 'gm:10'
+    gm_cutoff=10.0        with estimator='gm': its cut-off, Hz (the same as estimator='gm:HZ')
     maf=True              the moving-average filter (eq. 18) of the proposed estimator
     compensation=False    feed the estimate to the trunk planner (eq. 21) and the foot placement
     state='truth'         what the controller reads: 'truth' | 'estimated' (IMU + leg odometry)
@@ -111,10 +114,14 @@ WalkOptions ToWalkOptions(const py::kwargs& kw, std::set<std::string> extra = {}
   o.disturbances = DisturbanceSpec::ParseAll(k.List("disturbances", {}));
   for (const auto& l : k.List("loads", {})) ApplyLoadSpec(l, &o.plant);
   o.observers = k.List("observers", o.observers);
-  for (const auto& obs : o.observers) ObserverCutoff(obs);  // InputError on a bad name
-  o.estimator = k.Choice("estimator", o.estimator, {"proposed", "lowlag", "gm"});
-  o.gm_cutoff_hz = k.Get<double>("gm_cutoff", o.gm_cutoff_hz, "a number (Hz)");
-  if (!(o.gm_cutoff_hz > 0.0) || !std::isfinite(o.gm_cutoff_hz)) throw InputError("walk option 'gm_cutoff' must be > 0 Hz");
+  for (const auto& obs : o.observers) Observers().Parse(obs);  // InputError on a bad name
+  o.estimator = k.Get<std::string>("estimator", o.estimator, "an observer spec (a string, e.g. 'gm:10')");
+  const double gm_cutoff = k.Get<double>("gm_cutoff", 10.0, "a number (Hz)");
+  if (!(gm_cutoff > 0.0) || !std::isfinite(gm_cutoff)) throw InputError("walk option 'gm_cutoff' must be > 0 Hz");
+  std::ostringstream gm;  // estimator='gm', gm_cutoff=HZ: the older spelling of estimator='gm:HZ'
+  gm << "gm:" << gm_cutoff;
+  if (o.estimator == "gm") o.estimator = gm.str();
+  Observers().Parse(o.estimator);
   o.moving_average = k.Get<bool>("maf", o.moving_average, "True or False");
   o.compensation = k.Get<bool>("compensation", o.compensation, "True or False");
   o.estimated_state = k.Choice("state", "truth", {"truth", "estimated"}) == "estimated";
@@ -198,6 +205,22 @@ the disturbance observers, as `braver run walk` wires it, ready to step:
     sim.log("log")["f_ext_proposed_y"]
 
 )") + kWalkArgs;
+  m.def("observers", [] {
+    py::list out;
+    for (const auto& e : Observers().entries()) {
+      py::list params;
+      for (const auto& p : e.params) {
+        py::dict d;
+        d["name"] = p.name, d["unit"] = p.unit, d["default"] = p.default_value, d["min"] = p.min, d["max"] = p.max, d["doc"] = p.doc;
+        params.append(d);
+      }
+      py::dict d;
+      d["name"] = e.name, d["summary"] = e.summary, d["reads_imu"] = e.reads_imu, d["params"] = params;
+      out.append(d);
+    }
+    return out;
+  }, "The observers a walk can run (the observer registry): a list of dicts with name, summary, reads_imu and params "
+     "(name, unit, default, min, max, doc); an observer spec is 'name[:param...]', e.g. 'gm:10'.");
   m.def("walk_loop", [](py::kwargs kw) {
     auto w = std::make_unique<PyWalkLoop>();
     w->options = ToWalkOptions(kw);

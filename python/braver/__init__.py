@@ -33,6 +33,7 @@ from ._braver import (  # noqa: F401
     blocks,
     load_spec,
     load_spec_text,
+    observers,
     run_walk,
     walk_loop,
 )
@@ -40,5 +41,5 @@ from .leaf_system import LeafSystem  # noqa: F401
 
 __all__ = [
     "Context", "Diagram", "DiagramBuilder", "InputError", "LeafSystem", "RobotModel", "Simulator",
-    "WalkLoop", "blocks", "load_spec", "load_spec_text", "run_walk", "walk_loop",
+    "WalkLoop", "blocks", "load_spec", "load_spec_text", "observers", "run_walk", "walk_loop",
 ]

@@ -1,11 +1,15 @@
 #include "systems/estimators/register_estimator_blocks.h"
 
 #include <memory>
+#include <sstream>
 
+#include "plants/urdf_model.h"
 #include "systems/estimators/angular_acceleration_kf.h"
+#include "systems/estimators/base_state_estimator.h"
 #include "systems/estimators/com_force_estimator.h"
 #include "systems/estimators/com_torque_estimator.h"
 #include "systems/estimators/interaction_force_estimator.h"
+#include "systems/estimators/mahony_filter.h"
 #include "systems/estimators/momentum_observer.h"
 #include "systems/estimators/wrench_mux.h"
 #include "systems/framework/input_error.h"
@@ -90,6 +94,62 @@ void RegisterEstimatorBlocks(BlockRegistry& r) {
   r.Register("WrenchMux", "joins force and torque into a wrench [f; tau]", [](const std::string& name, const Params& p) {
     return Construct<WrenchMux>(p, name, p.GetDouble("period", 0.0));
   });
+  r.Register("BaseStateEstimator", "torso position and velocity from the IMU and leg odometry (a Kalman filter per axis)",
+             [](const std::string& name, const Params& p) {
+               BaseStateEstimatorConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.gravity = p.GetDouble("gravity", c.gravity);
+               c.accel_noise = p.GetDouble("accel_noise", c.accel_noise);
+               c.foot_drift = p.GetDouble("foot_drift", c.foot_drift);
+               c.kinematic_position_noise = p.GetDouble("kinematic_position_noise", c.kinematic_position_noise);
+               c.kinematic_velocity_noise = p.GetDouble("kinematic_velocity_noise", c.kinematic_velocity_noise);
+               c.foot_height_noise = p.GetDouble("foot_height_noise", c.foot_height_noise);
+               c.untrusted_scale = p.GetDouble("untrusted_scale", c.untrusted_scale);
+               c.trust_window = p.GetDouble("trust_window", c.trust_window);
+               const RobotModel model(UrdfModel::FromFile(p.GetString("urdf", UrdfModel::BraverUrdfPath())));
+               return Construct<BaseStateEstimator>(p, name, model, c);
+             });
+  r.Register("MahonyFilter", "the IMU's attitude and gyro bias from its gyro and accelerometer (Mahony's complementary filter)",
+             [](const std::string& name, const Params& p) {
+               MahonyFilterConfig c;
+               c.period_s = p.GetDouble("period", c.period_s);
+               c.kp = p.GetDouble("kp", c.kp);
+               c.ki = p.GetDouble("ki", c.ki);
+               c.accel_gate = p.GetDouble("accel_gate", c.accel_gate);
+               c.align_window_s = p.GetDouble("align_window", c.align_window_s);
+               c.window_s = p.GetDouble("window", c.window_s);
+               c.gravity = p.GetDouble("gravity", c.gravity);
+               return Construct<MahonyFilter>(p, name, c);
+             });
+}
+
+void RegisterObserverBlocks(BlockRegistry& r, const ObserverRegistry& observers) {
+  for (const ObserverEntry& e : observers.entries()) {
+    std::string summary = "observer '" + e.name + "': " + e.summary;
+    for (const auto& param : e.params) summary += "; " + param.name + " (" + param.unit + ", " + param.Range() + ")";
+    r.Register(e.BlockType(), summary, [&e, &observers](const std::string& name, const Params& p) -> std::unique_ptr<System> {
+      ObserverSetup s;
+      s.period_s = p.GetDouble("period", s.period_s);
+      s.gait_cycle_s = p.GetDouble("gait_cycle", s.gait_cycle_s);
+      s.gyro_noise_stddev = p.GetDouble("gyro_noise", s.gyro_noise_stddev);
+      s.moving_average = p.GetBool("moving_average", s.moving_average);
+      std::string spec = e.name;
+      for (const auto& param : e.params) {
+        const double v = p.GetDouble(param.name, param.default_value);
+        param.Check(v, p.where());
+        std::ostringstream text;
+        text.precision(17);
+        text << v;
+        spec += ":" + text.str();
+      }
+      ObserverChoice c = observers.Parse(spec);
+      try {
+        return observers.Build(c, s, name);  // named as in the spec, not by its log name
+      } catch (const InputError& err) {
+        throw InputError(p.where() + ": " + err.what());
+      }
+    });
+  }
 }
 
 }  // namespace braver

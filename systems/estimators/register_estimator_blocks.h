@@ -12,11 +12,22 @@
 //   MomentumObserver           period, cutoff_hz (10), angular_cutoff_hz (0: same), gravity,
 //                              exact_discrete_pole (true)
 //   WrenchMux                  period (0)
-// BaseStateEstimator needs the robot model and is not registered (build it in C++).
+//   BaseStateEstimator         period, urdf (the robot model; default BRAVER's), gravity,
+//                              accel_noise, foot_drift, kinematic_position_noise,
+//                              kinematic_velocity_noise, foot_height_noise, untrusted_scale, trust_window
+//   MahonyFilter               period, kp (1/s, 2), ki (1/s^2, 1), accel_gate, align_window
+//                              (s, 0.1), window (s, 0.4), gravity
+//
+// RegisterObserverBlocks: every observer of an observer registry (observer_registry.h) as a
+// composite block type, entry.BlockType() (ProposedObserver, LowLagObserver, GmObserver, ...),
+// with the entry's ports, parameters by name (e.g. cutoff_hz) and the walk's setup:
+//   period (s, 0.002), gait_cycle (s, 0.4), gyro_noise (rad/s, 0), moving_average (true).
+#include "systems/estimators/observer_registry.h"
 #include "systems/framework/block_registry.h"
 
 namespace braver {
 
 void RegisterEstimatorBlocks(BlockRegistry& registry);
+void RegisterObserverBlocks(BlockRegistry& registry, const ObserverRegistry& observers);
 
 }  // namespace braver

@@ -115,7 +115,10 @@ TEST(App, ObserverComparisonWritesItsTable) {
   EXPECT_EQ(header, "observer,mse_mean,mse_var,mse_run1");
   testing::internal::CaptureStderr();
   EXPECT_EQ(RunBraver({"run", "observers", "--observers", "proposed,gm:x", "--out", dir}), 2);
-  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("unknown observer 'gm:x'"));
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("observer 'gm:x': parameter 'cutoff_hz' must be a number in Hz, got 'x'"));
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "observers", "--observers", "proposed,kalman", "--out", dir}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("unknown observer 'kalman'; use proposed, lowlag, gm[:cutoff_hz]"));
 }
 
 TEST(App, LoadExperimentsWriteTheirTablesAndLogs) {

@@ -47,5 +47,36 @@ TEST(RegisterEstimatorBlocksTest, BadParametersNameTheBlock) {
   EXPECT_THROW(Make(r, "ComTorqueEstimator", "{cutof_hz: 5}"), InputError);
 }
 
+TEST(RegisterEstimatorBlocksTest, BaseStateAndAttitudeEstimatorsAreSpecBlocks) {
+  BlockRegistry r;
+  RegisterEstimatorBlocks(r);
+  EXPECT_EQ(Make(r, "BaseStateEstimator", "{}")->kind(), "BaseStateEstimator");
+  EXPECT_EQ(Make(r, "MahonyFilter", "{kp: 3, ki: 0.5}")->kind(), "MahonyFilter");
+  EXPECT_THROW(Make(r, "BaseStateEstimator", "{urdf: /nonexistent.urdf}"), InputError);
+}
+
+// Every observer of the registry is a composite block type with the port contract of
+// observer_registry.h; its parameters are read by name and checked against their ranges.
+TEST(RegisterEstimatorBlocksTest, EveryObserverIsASpecBlockWithTheContractPorts) {
+  BlockRegistry r;
+  RegisterObserverBlocks(r, Observers());
+  for (const auto& e : Observers().entries()) {
+    ASSERT_TRUE(r.Has(e.BlockType())) << e.name;
+    auto d = Make(r, e.BlockType(), "{period: 0.002, gait_cycle: 0.4}");
+    EXPECT_EQ(d->name(), "b");
+    for (const char* out : {"f_ext", "tau_ext", "wrench"}) EXPECT_GE(d->FindOutput(out), 0) << e.name << " " << out;
+    EXPECT_EQ(d->FindInput("imu") >= 0, e.reads_imu) << e.name;
+  }
+  EXPECT_NO_THROW(Make(r, "GmObserver", "{cutoff_hz: 5}"));
+  try {
+    Make(r, "GmObserver", "{cutoff_hz: 0}");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("spec.yaml:3, block 'b' (GmObserver)"), std::string::npos) << what;
+    EXPECT_NE(what.find("parameter 'cutoff_hz' = 0 Hz is out of range (0, inf) Hz"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace braver

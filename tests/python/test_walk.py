@@ -94,10 +94,20 @@ def test_bad_options_are_errors_naming_them():
         braver.walk_loop(disturbances=["force:q:sine:amp=1:period=1"])
     with pytest.raises(braver.InputError, match=r"gm:x"):
         braver.walk_loop(observers=["gm:x"])
+    with pytest.raises(braver.InputError, match=r"unknown observer 'kalman'; use proposed, lowlag, gm\[:cutoff_hz\]"):
+        braver.walk_loop(estimator="kalman")
     with pytest.raises(braver.InputError, match=r"walk option 'speed' must be a number"):
         braver.walk_loop(speed="fast")
     with pytest.raises(braver.InputError, match=r"duration"):
         braver.walk_loop(duration=float("nan"))
+
+
+def test_observers_are_the_registry():
+    obs = braver.observers()
+    assert [o["name"] for o in obs] == ["proposed", "lowlag", "gm"]
+    gm = obs[2]
+    assert not gm["reads_imu"] and gm["params"][0]["name"] == "cutoff_hz" and gm["params"][0]["default"] == 10.0
+    assert braver.walk_loop(estimator="gm:5", observers=["proposed"]).observer_names == ["proposed", "gm5"]
 
 
 def test_python_observer_beside_the_papers_in_the_closed_loop(py_run):
