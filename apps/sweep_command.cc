@@ -9,8 +9,7 @@
 #include <thread>
 
 #include "apps/cli.h"
-#include "apps/push_map_command.h"
-#include "apps/run_command.h"
+#include "apps/command_registry.h"
 #include "sweeps/local_pool.h"
 #include "sweeps/parallel_backend.h"
 #include "sweeps/slurm_backend.h"
@@ -67,14 +66,20 @@ void AddSweepOptions(CLI::App& app, SweepCli* c) {
 
 std::string ValidateRunArguments(const std::vector<std::string>& args) {
   if (args.size() < 2 || args[0] != "run") return "not a `braver run` command";
-  if (args[1] != "walk" && args[1] != "drop" && args[1] != "observers")
-    return "scenario '" + args[1] + "' cannot be swept; valid scenarios: walk, drop, observers";
+  std::size_t used = 0;
+  const CommandEntry* entry = Commands().Match(args, &used);
+  if (!entry || !entry->sweepable || used != 2) {
+    std::string valid;
+    for (const CommandEntry* e : Commands().Children("run"))
+      if (e->sweepable) valid += (valid.empty() ? "" : ", ") + e->path.substr(4);
+    return "scenario '" + args[1] + "' cannot be swept; valid scenarios: " + valid;
+  }
   std::vector<std::string> a(args.begin(), args.end());
   a.push_back("--validate");
   Redirect r;
   int rc = 0;
   try {
-    rc = RunCommand(std::vector<std::string>(a.begin() + 1, a.end()));
+    rc = Commands().Call(a);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -136,7 +141,6 @@ int RunSweepPlan(const SweepPlan& plan, const SweepCli& c, SweepReport* report) 
 }
 
 int SweepCommand(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "push-map") return PushMapCommand(std::vector<std::string>(args.begin() + 1, args.end()));
   for (const auto& a : args)
     if (a == "--exec-point" || a.rfind("--exec-point=", 0) == 0) return ExecPoint(args);
   CLI::App app("Runs the points of a sweep file (diagrams/sweeps/*.yaml; format: README 'Sweeps') as `braver run` "
