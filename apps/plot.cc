@@ -1,25 +1,20 @@
 #include "apps/plot.h"
 
-#include <cstdlib>
 #include <iostream>
+
+#include "sweeps/child_process.h"
 #include "systems/framework/data_path.h"
 
 namespace braver {
 
-static std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 bool Plot(const std::string& log_csv, const std::string& png, const std::vector<std::string>& panels,
           const std::string& title) {
-  std::string cmd = "/usr/bin/python3 " + Quote(DataPath("scripts/plot_log.py")) + " " +
-                    Quote(log_csv) + " " + Quote(png);
-  for (const auto& p : panels) cmd += " " + Quote(p);
-  cmd += " --title " + Quote(title);
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "braver: could not draw " << png << " (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
+  std::vector<std::string> argv = {"/usr/bin/python3", DataPath("scripts/plot_log.py"), log_csv, png};
+  argv.insert(argv.end(), panels.begin(), panels.end());
+  argv.insert(argv.end(), {"--title", title});
+  const ChildProcess::Captured r = ChildProcess::Capture(argv);
+  if (r.exit_status != 0) {
+    std::cerr << r.output << "braver: could not draw " << png << " (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
     return false;
   }
   return true;

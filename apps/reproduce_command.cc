@@ -16,7 +16,8 @@
 #include "apps/version.h"
 #include "reports/paper_sections.h"
 #include "reports/report_writer.h"
-#include "reports/reproduce_parts.h"
+#include "reports/experiment_registry.h"
+#include "sweeps/child_process.h"
 #include "sweeps/local_pool.h"
 #include "sweeps/progress.h"
 #include "systems/estimators/observer_registry.h"
@@ -42,8 +43,28 @@ std::vector<std::string> RunJobs(const std::vector<PointJob>& pool_jobs, int job
   return failed;
 }
 
+// The parts one after the other in this process (jobs == 1), each into runs/NAME; returns the
+// failed ones with their error.
+std::vector<std::string> RunPartsHere(const std::vector<std::string>& parts, const std::string& runs, bool quick,
+                                      const std::string& extra) {
+  PartOptions o;
+  o.quick = quick;
+  o.extra_observers = SplitList(extra);
+  std::vector<std::string> failed;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::cerr << "reproduce: part " << parts[i] << " (" << i + 1 << "/" << parts.size() << ")\n";
+    try {
+      Experiments().RunPart(parts[i], runs + "/" + parts[i], o);
+    } catch (const std::exception& e) {
+      failed.push_back(parts[i] + ": " + e.what());
+    }
+  }
+  return failed;
+}
+
 std::vector<std::string> RunParts(const std::vector<std::string>& parts, const std::string& runs, int jobs, bool quick,
                                   const std::string& extra) {
+  if (jobs == 1) return RunPartsHere(parts, runs, quick, extra);
   const std::string exe = BraverExecutable();
   std::vector<PointJob> pool_jobs;
   for (const auto& part : parts) {
@@ -114,7 +135,7 @@ int ReproducePartCommand(const std::vector<std::string>& args) {
   if (int rc = Parse(app, args); rc >= 0) return rc;
   o.extra_observers = SplitList(extra);
   PrepareOutputFolder(out);
-  RunReproducePart(name, out, o);
+  Experiments().RunPart(name, out, o);
   return 0;
 }
 
@@ -126,7 +147,10 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quick = false;
   app.add_option("--out", out, "output folder")->capture_default_str();
-  app.add_option("--jobs", jobs, "parts run at once (default: the number of cores)")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--jobs", jobs, "parts run at once as processes (default: the number of cores; 1: one after the other in this process)")
+      ->capture_default_str()->check(CLI::Range(1, 256));
+  std::string only;
+  app.add_option("--only", only, "the experiments to run, comma-separated (default: all, and the push map): " + Experiments().Names(", "));
   app.add_flag("--quick", quick, "shorter runs and fewer seeds: checks the whole pipeline in seconds (not the results)");
   app.add_option("--extra-observers", extra, "observers beyond the paper's to run beside them in every estimator comparison "
                  "(\"\" for none)")->capture_default_str();
@@ -134,6 +158,8 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   app.add_option("--push-map", push_map, "a push map computed before by `braver sweep push-map --out DIR` to embed instead of the "
                  "coarse one (at most 64 walks) this command computes");
   if (int rc = Parse(app, args); rc >= 0) return rc;
+  const std::vector<std::string> experiments = SplitList(only);
+  Experiments().Select(experiments);  // InputError naming an unknown one
   for (const auto& e : SplitList(extra)) {
     if (Observers().Parse(e).entry->paper) throw InputError("--extra-observers: '" + e + "' is one of the paper's own observers");
   }
@@ -143,9 +169,13 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   PrepareOutputFolder(out);
   const std::string runs = out + "/runs";
   const auto t0 = Clock::now();
-  std::vector<std::string> failed = RunParts(ReproducePartNames(), runs, jobs, quick, extra);
+  std::vector<std::string> parts;
+  for (const ExperimentPart* p : Experiments().Parts(experiments)) parts.push_back(p->name);
+  std::vector<std::string> failed = RunParts(parts, runs, jobs, quick, extra);
+  // The push map: with every experiment (or when --push-map names one made before).
+  const bool with_push_map = experiments.empty() || !push_map.empty();
   const std::string push_map_dir = push_map.empty() ? runs + "/push-map" : push_map;
-  if (push_map.empty())
+  if (push_map.empty() && with_push_map)
     for (const auto& f : RunPushMap(push_map_dir, jobs, quick)) failed.push_back(f);
   if (!failed.empty()) {
     std::cerr << "braver reproduce: parts failed (their output: " << runs << "/<part>/stderr.txt):\n";
@@ -154,13 +184,19 @@ int ReproduceCommand(const std::vector<std::string>& args) {
   }
   const std::string figures = out + "/figures";
   PrepareOutputFolder(figures);
-  const std::string cmd = "/usr/bin/python3 '" + DataPath("scripts/report_figures.py") + "' '" + runs + "' '" + figures + "'";
-  if (std::system(cmd.c_str()) != 0) std::cerr << "braver reproduce: some plots could not be drawn (needs /usr/bin/python3 with matplotlib)\n";
-  std::vector<Section> sections = BuildPaperSections(runs, paper);
-  sections.push_back(PushMapSection(push_map_dir, push_map.empty() ? "runs/push-map" : push_map, paper));
-  std::error_code ec;
-  std::filesystem::copy_file(push_map_dir + "/envelope.png", figures + "/envelope.png",
-                             std::filesystem::copy_options::overwrite_existing, ec);
+  std::vector<std::string> plot = {"/usr/bin/python3", DataPath("scripts/report_figures.py"), runs, figures};
+  for (const auto& f : Experiments().Figures(experiments)) plot.push_back(f);
+  const ChildProcess::Captured drawn = ChildProcess::Capture(plot);
+  if (drawn.exit_status != 0) {
+    std::cerr << "braver reproduce: some plots could not be drawn (needs /usr/bin/python3 with matplotlib):\n" << drawn.output;
+  }
+  std::vector<Section> sections = Experiments().Sections(runs, paper, experiments);
+  if (with_push_map) {
+    sections.push_back(PushMapSection(push_map_dir, push_map.empty() ? "runs/push-map" : push_map, paper));
+    std::error_code ec;
+    std::filesystem::copy_file(push_map_dir + "/envelope.png", figures + "/envelope.png",
+                               std::filesystem::copy_options::overwrite_existing, ec);
+  }
   ReportHeader h;
   h.commit = Commit();
   h.date = UtcNow();

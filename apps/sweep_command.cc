@@ -10,6 +10,7 @@
 
 #include "apps/cli.h"
 #include "apps/command_registry.h"
+#include "sweeps/child_process.h"
 #include "sweeps/local_pool.h"
 #include "sweeps/parallel_backend.h"
 #include "sweeps/slurm_backend.h"
@@ -133,10 +134,9 @@ int RunSweepPlan(const SweepPlan& plan, const SweepCli& c, SweepReport* report) 
   for (const auto& f : r.failures) std::cerr << "braver sweep: failed: " << f << "\n";
   // The metrics against each axis (scripts/plot_sweep.py); a sweep without plots is still whole.
   if (!c.plots) return r.failed ? 4 : 0;
-  const std::string plot = "/usr/bin/python3 " + ParallelBackend::Quote(DataPath("scripts/plot_sweep.py")) + " " +
-                           ParallelBackend::Quote(c.out);
-  if (std::system(plot.c_str()) == 0) std::cout << "sweep: wrote " << c.out << "/plot_<axis>.png per axis\n";
-  else std::cerr << "braver sweep: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
+  const ChildProcess::Captured plot = ChildProcess::Capture({"/usr/bin/python3", DataPath("scripts/plot_sweep.py"), c.out});
+  if (plot.exit_status == 0) std::cout << "sweep: wrote " << c.out << "/plot_<axis>.png per axis\n";
+  else std::cerr << plot.output << "braver sweep: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
   return r.failed ? 4 : 0;
 }
 

@@ -359,11 +359,4 @@ Section PushMapSection(const std::string& dir, const std::string& relative_dir, 
   return s;
 }
 
-std::vector<Section> BuildPaperSections(const std::string& runs_dir, const PaperResults& paper) {
-  auto read = [&](const std::string& part) { return Metrics::ReadJson(runs_dir + "/" + part + "/metrics.json"); };
-  return {Fig5Section(read("fig5-force"), read("fig5-torque"), paper), Fig6Section(read("fig6"), paper),
-          Table1Section({read("table1-a"), read("table1-b")}, paper), DragSection(read("drag"), paper),
-          BoxSection(read("box"), paper), PushSection(read("push"), paper)};
-}
-
 }  // namespace braver

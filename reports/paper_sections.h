@@ -37,7 +37,4 @@ Section PushSection(const Metrics& m, const PaperResults& paper);
 // file when it is missing or malformed.
 Section PushMapSection(const std::string& push_map_dir, const std::string& relative_dir, const PaperResults& paper);
 
-// Every section from the parts' metrics.json under `runs_dir` (runs_dir/<part>/metrics.json).
-std::vector<Section> BuildPaperSections(const std::string& runs_dir, const PaperResults& paper);
-
 }  // namespace braver

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <map>
 
 #include "diagrams/compensation_comparison.h"
 #include "diagrams/estimate_error.h"
@@ -23,7 +21,6 @@ namespace {
 constexpr double kSettleS = 2.0;        // s: figures after the start-up transient
 constexpr double kSinePeriodS = 2.0;    // s: the paper's Fig. 5-7 sines
 constexpr int kMafWindow = 200;         // eq. 18: N dt = T = 0.4 s at 500 Hz
-const char* kRollSine = "torque:x:sine:amp=2.5:period=2";
 
 std::vector<std::string> WithExtras(std::vector<std::string> base, const PartOptions& o) {
   for (const auto& e : o.extra_observers)
@@ -49,7 +46,9 @@ std::string ChannelPattern(const std::string& disturbance) {
   return std::string(d.kind() == DisturbanceSpec::Kind::kForce ? "f_ext_" : "tau_ext_") + "%s_" + "xyz"[d.axis()];
 }
 
-void Fig5(const std::string& disturbance, const std::string& out, const PartOptions& o) {
+}  // namespace
+
+void RunFig5Part(const std::string& disturbance, const std::string& out, const PartOptions& o) {
   WalkOptions w;
   w.duration_s = o.quick ? 3.0 : 12.0;
   w.disturbances = DisturbanceSpec::ParseAll({disturbance});
@@ -78,16 +77,16 @@ void Fig5(const std::string& disturbance, const std::string& out, const PartOpti
   m.WriteJson(out + "/metrics.json");
 }
 
-void Fig6(const std::string& out, const PartOptions& o) {
+void RunFig6Part(const std::string& out, const PartOptions& o) {
   WalkOptions w;
   w.duration_s = o.quick ? 3.0 : 12.0;
-  w.disturbances = DisturbanceSpec::ParseAll({kRollSine});
+  w.disturbances = DisturbanceSpec::ParseAll({kRollSinePart});
   w.observers = WithExtras({"proposed", "gm:100", "gm:10", "gm:5", "gm:1", "gm:0.1"}, o);
   const WalkResult r = RunWalk(w);
   WriteRun(r, out);
   const LogSink& log = *r.loop.log;
   const Context& ctx = r.log_context();
-  const std::string pattern = ChannelPattern(kRollSine);
+  const std::string pattern = ChannelPattern(kRollSinePart);
   const auto t = log.Series(ctx, "t");
   const SineFit truth = FitSine(t, log.Series(ctx, ObserverColumn(pattern, "true")), kSinePeriodS, kSettleS);
   Metrics m;
@@ -104,9 +103,9 @@ void Fig6(const std::string& out, const PartOptions& o) {
   m.WriteJson(out + "/metrics.json");
 }
 
-void Table1(int first_seed, const std::string& out, const PartOptions& o) {
+void RunTable1Part(int first_seed, const std::string& out, const PartOptions& o) {
   ObserverComparisonOptions c;
-  c.disturbance = kRollSine;
+  c.disturbance = kRollSinePart;
   c.observers = WithExtras(c.observers, o);
   c.runs = o.quick ? 1 : 5;
   c.duration_s = o.quick ? 3.0 : 12.0;
@@ -125,7 +124,7 @@ void Table1(int first_seed, const std::string& out, const PartOptions& o) {
   // One of the runs logged again (same seed: the same run) for Fig. 7's panels.
   WalkOptions w;
   w.duration_s = c.duration_s;
-  w.disturbances = DisturbanceSpec::ParseAll({kRollSine});
+  w.disturbances = DisturbanceSpec::ParseAll({kRollSinePart});
   w.observers = c.observers;
   w.imu.gyro_noise_stddev.setConstant(c.gyro_noise);
   w.imu.seed = c.first_seed;
@@ -133,7 +132,7 @@ void Table1(int first_seed, const std::string& out, const PartOptions& o) {
   m.WriteJson(out + "/metrics.json");
 }
 
-void Load(const std::string& load, double speed, const std::string& out, const PartOptions& o) {
+void RunLoadPart(const std::string& load, double speed, const std::string& out, const PartOptions& o) {
   CompensationComparisonOptions c;
   c.walk.speed = speed;
   c.walk.duration_s = o.quick ? 4.0 : 20.0;
@@ -159,7 +158,7 @@ void Load(const std::string& load, double speed, const std::string& out, const P
   m.WriteJson(out + "/metrics.json");
 }
 
-void Push(const std::string& out, const PartOptions& o) {
+void RunPushPart(const std::string& out, const PartOptions& o) {
   // The README's push: 75 N for 0.1 s at 5 s of a 9 s walk (quick: a 7.5 s walk, which leaves
   // the 1 s hold of the recovery test after a ~0.9 s recovery).
   const double start = 5.0, duration = 0.1, amp = 75.0;
@@ -188,40 +187,6 @@ void Push(const std::string& out, const PartOptions& o) {
   m.Set("push_start_s", start);
   m.Set("push_duration_s", duration);
   m.WriteJson(out + "/metrics.json");
-}
-
-const std::map<std::string, std::function<void(const std::string&, const PartOptions&)>>& Parts() {
-  static const std::map<std::string, std::function<void(const std::string&, const PartOptions&)>> parts = {
-      {"fig5-force", [](const std::string& d, const PartOptions& o) { Fig5("force:y:sine:amp=10:period=2", d, o); }},
-      {"fig5-torque", [](const std::string& d, const PartOptions& o) { Fig5(kRollSine, d, o); }},
-      {"fig6", [](const std::string& d, const PartOptions& o) { Fig6(d, o); }},
-      {"table1-a", [](const std::string& d, const PartOptions& o) { Table1(1, d, o); }},
-      {"table1-b", [](const std::string& d, const PartOptions& o) { Table1(6, d, o); }},
-      {"drag", [](const std::string& d, const PartOptions& o) { Load("cart", 0.1, d, o); }},
-      {"box", [](const std::string& d, const PartOptions& o) { Load("box", 0.05, d, o); }},
-      {"push", [](const std::string& d, const PartOptions& o) { Push(d, o); }},
-  };
-  return parts;
-}
-
-}  // namespace
-
-const std::vector<std::string>& ReproducePartNames() {
-  // Longest first, so that a pool of two finishes together.
-  static const std::vector<std::string> names = {"table1-a", "table1-b", "drag", "box", "fig6", "fig5-force",
-                                                 "fig5-torque", "push"};
-  return names;
-}
-
-void RunReproducePart(const std::string& name, const std::string& out, const PartOptions& options) {
-  auto it = Parts().find(name);
-  if (it == Parts().end()) {
-    std::string valid;
-    for (const auto& n : ReproducePartNames()) valid += (valid.empty() ? "" : ", ") + n;
-    throw InputError("unknown reproduction part '" + name + "'; valid parts: " + valid);
-  }
-  std::filesystem::create_directories(out);
-  it->second(out, options);
 }
 
 }  // namespace braver

@@ -1,8 +1,9 @@
 #pragma once
 // The paper's experiments (Sec. IV and V) as parts of the reproduction, each a function of its
-// own output folder so that the report can run them as separate processes through a pool
-// (`braver reproduce` runs `braver reproduce-part NAME --out DIR/runs/NAME`). A part runs its
-// walks, writes their logs (log.csv, summary.json) and DIR/metrics.json with its figures:
+// own output folder, so that the report can run them in process or as separate processes through
+// a pool (`braver reproduce-part NAME --out DIR/runs/NAME`); the experiment registry
+// (paper_experiments.h) names them. A part runs its walks, writes their logs (log.csv,
+// summary.json) and DIR/metrics.json with its figures:
 //   fig5-force, fig5-torque  Sec. IV-A, Fig. 5: a 10 N lateral force / 2.5 N m roll sine (T = 2 s)
 //                            at 0.05 m/s; RMSE of each observer against the truth and against the
 //                            truth through eq. 18's moving average; best delay and correlation.
@@ -30,8 +31,16 @@ struct PartOptions {
   std::vector<std::string> extra_observers;
 };
 
-const std::vector<std::string>& ReproducePartNames();
-// Runs one part into `out` (created). InputError for an unknown name (listing the valid ones).
-void RunReproducePart(const std::string& name, const std::string& out, const PartOptions& options);
+// The roll sine of Figs. 5-7: 2.5 N m about x, period 2 s.
+inline constexpr const char* kRollSinePart = "torque:x:sine:amp=2.5:period=2";
+
+// fig5-force, fig5-torque: the sine `disturbance` at 0.05 m/s.
+void RunFig5Part(const std::string& disturbance, const std::string& out, const PartOptions& options);
+void RunFig6Part(const std::string& out, const PartOptions& options);
+// table1-a (first_seed 1), table1-b (6): five seeded runs each.
+void RunTable1Part(int first_seed, const std::string& out, const PartOptions& options);
+// drag ("cart", 0.1 m/s), box ("box", 0.05 m/s).
+void RunLoadPart(const std::string& load, double speed, const std::string& out, const PartOptions& options);
+void RunPushPart(const std::string& out, const PartOptions& options);
 
 }  // namespace braver

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """Draws the reproduction report's plots in the paper's layouts from the parts' logs.
 
-usage: report_figures.py RUNS_DIR OUT_DIR
+usage: report_figures.py RUNS_DIR OUT_DIR FIGURE...
 RUNS_DIR holds the parts' folders (fig5-force, fig5-torque, fig6, table1-a, drag/<variant>,
-box/<variant>, push), each with a log.csv written by braver. Writes OUT_DIR/fig5.png, fig6.png,
-fig7.png, fig8.png, fig10.png, fig12.png; a part whose log is missing is skipped with a message.
+box/<variant>, push), each with a log.csv written by braver. Each FIGURE is the name of a
+function below, as the experiment registry names it (reports/paper_experiments.cc: fig5, fig6,
+fig7, fig8, fig10, fig12), which writes OUT_DIR/<name>.png; a part whose log is missing is
+skipped with a message.
 Truth: black dashed; the paper's proposed estimator: red; GM observers: blue; others: green.
 """
 import csv
@@ -177,13 +179,17 @@ def fig12(runs, out):
 
 
 def main(argv):
-    if len(argv) != 3:
+    if len(argv) < 3:
         print(__doc__, file=sys.stderr)
         return 2
-    runs, out = argv[1], argv[2]
+    runs, out, names = argv[1], argv[2], argv[3:]
+    unknown = [n for n in names if not callable(globals().get(n)) or n in ("main", "read_log", "observers")]
+    if unknown:
+        print(f"report_figures.py: unknown figure(s) {', '.join(unknown)}", file=sys.stderr)
+        return 2
     os.makedirs(out, exist_ok=True)
-    for f in (fig5, fig6, fig7, fig8, fig10, fig12):
-        f(runs, out)
+    for n in names:
+        globals()[n](runs, out)
     return 0
 
 

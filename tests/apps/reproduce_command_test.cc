@@ -5,12 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include "reports/experiment_registry.h"
 #include "reports/paper_sections.h"
 #include "systems/framework/input_error.h"
 
@@ -61,10 +63,51 @@ TEST(Reproduce, QuickRunWritesEverySectionWithNumbersAndComputedVerdicts) {
   EXPECT_THROW(ReproduceCommand({"--quick", "--out", out + "/again", "--push-map", out}), InputError);
   testing::internal::GetCapturedStderr();
   // The verdicts are those the rules give for the measured numbers, read back from the parts.
-  auto sections = BuildPaperSections(out + "/runs", LoadPaperResults());
+  auto sections = Experiments().Sections(out + "/runs", LoadPaperResults());
   sections.push_back(PushMapSection(out + "/runs/push-map", "runs/push-map", LoadPaperResults()));
   for (const auto& s : sections)
     for (const auto& r : s.rows) EXPECT_THAT(md, testing::HasSubstr("| " + r.ours + " | " + ToString(r.verdict) + " |"));
+}
+
+// A toy experiment added in one call runs in `reproduce --only toy --jobs 1` (in this process,
+// where it was registered) and its section, computed by its own rule from its part's metrics,
+// is in the report; unknown experiments are refused before anything runs.
+TEST(Reproduce, AToyExperimentAddedInOneCallIsInTheReport) {
+  if (!Experiments().Find("toy")) {
+    Experiments().Add({.name = "toy",
+                       .summary = "a 1 s walk at 0.1 m/s (a test's toy)",
+                       .parts = {{"toy-walk", [](const std::string& out, const PartOptions&) {
+                                    Metrics m;
+                                    m.Set("speed_m_s", 0.1);
+                                    m.WriteJson(out + "/metrics.json");
+                                  }}},
+                       .section = [](const std::vector<Metrics>& m, const PaperResults&) {
+                         Section s;
+                         s.id = "toy";
+                         s.title = "Toy: the commanded speed";
+                         char ours[32];
+                         std::snprintf(ours, sizeof ours, "%.1f m/s", m[0].Get("speed_m_s"));
+                         s.rows.push_back({"the speed is written", "0.1 m/s", ours, Verdict::kHolds});
+                         return s;
+                       }});
+  }
+  const std::string out = testing::TempDir() + "/reproduce_toy";
+  std::filesystem::remove_all(out);
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  const int rc = ReproduceCommand({"--only", "toy", "--jobs", "1", "--out", out});
+  testing::internal::GetCapturedStdout();
+  const std::string err = testing::internal::GetCapturedStderr();
+  ASSERT_EQ(rc, 0) << err;
+  EXPECT_THAT(err, testing::HasSubstr("reproduce: part toy-walk (1/1)"));
+  const std::string md = Read(out + "/report.md");
+  EXPECT_THAT(md, testing::HasSubstr("Toy: the commanded speed"));
+  EXPECT_THAT(md, testing::HasSubstr("| 0.1 m/s | holds |"));
+  EXPECT_THAT(md, testing::Not(testing::HasSubstr("Fig. 5")));
+  testing::internal::CaptureStderr();
+  EXPECT_THROW(ReproduceCommand({"--only", "fig99", "--out", out}), InputError);
+  testing::internal::GetCapturedStderr();
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
