@@ -49,7 +49,11 @@ nav:
   - Performance: performance.md
   - Hardening: hardening.md
   - Layout: layout.md
-  - Extending: extending/index.md
+  - Extending:
+      - Overview: extending/index.md
+      - Add an estimator: extending/estimator.md
+      - Add an experiment: extending/experiment.md
+      - Add a command: extending/command.md
   - Results:
       - About the results: results/index.md
       - Reproduce summary: results/reproduce.md
