@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -20,6 +22,7 @@
 #include "diagrams/walk_run.h"
 #include "plants/disturbance_spec.h"
 #include "systems/estimators/observer_registry.h"
+#include "systems/framework/data_path.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/input_error.h"
 
@@ -62,6 +65,19 @@ std::string SummaryJson(const WalkOptions& o, const WalkResult& r) {
   return json.substr(0, json.rfind('}') - 1) + fields;
 }
 
+// With --spec the spec wires the loop: a flag that would wire it otherwise is an error.
+void CheckSpecFlags(const CLI::App& app) {
+  const std::set<std::string> allowed = {"--spec", "--duration", "--out", "--plot", "--graph", "--validate", "--realtime", "--rt-priority", "--help"};
+  for (const CLI::Option* opt : app.get_options()) {
+    if (opt->count() == 0 || opt->get_lnames().empty()) continue;
+    const std::string flag = "--" + opt->get_lnames().front();
+    if (!allowed.count(flag)) {
+      throw InputError(flag + " does not apply with --spec: the spec wires the loop (edit it, or write a spec that extends it: "
+                       "docs/framework.md); allowed with --spec: --duration, --out, --plot, --graph, --validate, --realtime, --rt-priority");
+    }
+  }
+}
+
 }  // namespace
 
 int WalkScenario(const std::vector<std::string>& args) {
@@ -91,6 +107,9 @@ int WalkScenario(const std::vector<std::string>& args) {
   app.add_option("--graph", graph, "draw the diagram these flags wire (.svg, .png or .dot) and exit without running it");
   bool validate = false;
   app.add_flag("--validate", validate, "check every flag and value (and the --config file) and exit 0 without running");
+  std::string spec;
+  app.add_option("--spec", spec, "run the loop a text spec wires (diagrams/specs/walk*.yaml: the paper's wirings) instead of "
+                                 "the one these flags wire; with --duration, --out, --plot, --graph, --validate, --realtime only");
   std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
   const ObserverRegistry& registry = Observers();
   app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner (an observer spec: " + registry.Forms() + ")")
@@ -116,6 +135,11 @@ int WalkScenario(const std::vector<std::string>& args) {
       ->capture_default_str()->check(CLI::Range(0, 99));
   if (int rc = Parse(app, args); rc >= 0) return rc;
   if (rt_priority > 0 && !realtime) throw InputError("--rt-priority applies to a paced run: add --realtime");
+  if (!spec.empty()) {
+    CheckSpecFlags(app);
+    // A shipped spec by its file name alone: walk_gm10.yaml.
+    if (!std::filesystem::exists(spec) && std::filesystem::exists(DataPath("diagrams/specs/" + spec))) spec = DataPath("diagrams/specs/" + spec);
+  }
   o.disturbances = DisturbanceSpec::ParseAll(disturbances);
   if (!speed_profile.empty()) o.speed_profile = ParseSpeedProfile(speed_profile, kMinWalkSpeed, kMaxWalkSpeed);
   for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
@@ -134,10 +158,21 @@ int WalkScenario(const std::vector<std::string>& args) {
   o.imu.seed = seed;
   o.observers = SplitList(observers);
   for (const auto& obs : o.observers) registry.Parse(obs);  // InputError on a bad name
+  WalkLoop spec_loop;
+  if (!spec.empty()) {
+    spec_loop = WalkLoopFromSpec(spec);
+    const Eigen::Vector3d v = SpecVelocityCommand(spec_loop);
+    o.speed = v.x(), o.lateral_speed = v.y(), o.yaw_rate = v.z();
+    const double held_s = static_cast<double>(spec_loop.log->capacity_rows() - 2) * o.log_period_s;
+    if (o.duration_s > held_s + 1e-9) {
+      throw InputError("--duration " + std::to_string(o.duration_s) + " s is longer than the spec's log holds (" + std::to_string(held_s) +
+                       " s): raise its log's max_duration");
+    }
+  }
   if (validate) return 0;
   if (!graph.empty()) {
     CheckWritableFile(graph);
-    const WalkLoop loop = BuildWalkLoop(o);
+    const WalkLoop loop = spec.empty() ? BuildWalkLoop(o) : std::move(spec_loop);
     WriteGraph(*loop.diagram, graph);
     std::cout << "wrote " << graph << " (" << loop.diagram->schedule().leaves.size() << " blocks)\n";
     return 0;
@@ -145,7 +180,8 @@ int WalkScenario(const std::vector<std::string>& args) {
   PrepareOutputFolder(out);
   RealtimeOptions ro;
   ro.rt_priority = rt_priority;
-  WalkResult r = RunWalk(o, FallLimits{}, realtime ? &ro : nullptr);
+  WalkResult r = spec.empty() ? RunWalk(o, FallLimits{}, realtime ? &ro : nullptr)
+                              : RunWalkLoop(std::move(spec_loop), o, FallLimits{}, realtime ? &ro : nullptr);
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
   std::ofstream(out + "/summary.json") << SummaryJson(o, r);

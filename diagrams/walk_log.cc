@@ -1,49 +1,13 @@
 #include "diagrams/walk_log.h"
 
+#include "diagrams/state_attitude.h"
+#include "diagrams/state_pv.h"
+
 namespace braver {
 namespace {
 
 using V3 = Eigen::Vector3d;
 using V6 = Eigen::Matrix<double, 6, 1>;
-
-// The torso position and velocity of a RobotState, for the log.
-class StatePv final : public System {
- public:
-  StatePv(std::string name, double period) : System(std::move(name)) {
-    DeclarePeriod(period);
-    in_ = DeclareInput<RobotState>("state");
-    out_ = DeclareOutput<V6>("pv", "m, m/s", &StatePv::Calc, {in_.index});
-  }
-  std::string kind() const override { return "StatePv"; }
-  InputPort<RobotState> in_;
-  OutputPort<V6> out_;
-
- private:
-  void Calc(const Context& c, V6* out) const {
-    const RobotState& x = c.input(in_);
-    *out << x.q.head<3>(), x.v.segment<3>(3);
-  }
-};
-
-// The attitude and angular velocity of a RobotState: roll, pitch, yaw (ZYX, rad) of its
-// quaternion and its angular velocity (rad/s, world): what the controller receives.
-class StateAttitude final : public System {
- public:
-  StateAttitude(std::string name, double period) : System(std::move(name)) {
-    DeclarePeriod(period);
-    in_ = DeclareInput<RobotState>("state");
-    out_ = DeclareOutput<V6>("attitude", "rad, rad/s", &StateAttitude::Calc, {in_.index});
-  }
-  std::string kind() const override { return "StateAttitude"; }
-  InputPort<RobotState> in_;
-  OutputPort<V6> out_;
-
- private:
-  void Calc(const Context& c, V6* out) const {
-    const RobotState& x = c.input(in_);
-    *out << RollPitchYaw(x.q[3], x.q[4], x.q[5], x.q[6]), x.v.head<3>();
-  }
-};
 
 // A system name from an observer's log name ('.' is not allowed in system names).
 std::string SystemName(std::string name) {
@@ -98,11 +62,11 @@ void WireEstimates(LogSink& log, DiagramBuilder& b, const WalkLogSources& s) {
     }
   }
   auto& pv = b.Add<StatePv>("state_estimate", s.period_s);
-  b.Connect(s.base->state(), pv.in_);
-  b.Connect(pv.out_, log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
+  b.Connect(s.base->state(), pv.state());
+  b.Connect(pv.pv(), log.AddChannel<V6>("base_est", Cols("base_est_", {"x", "y", "z", "vx", "vy", "vz"}), {"m", "m", "m", "m/s", "m/s", "m/s"}));
   auto& att = b.Add<StateAttitude>("state_estimate_attitude", s.period_s);
-  b.Connect(s.base->state(), att.in_);
-  b.Connect(att.out_, log.AddChannel<V6>("base_est_attitude", Cols("base_est_", {"roll", "pitch", "yaw", "wx", "wy", "wz"}),
+  b.Connect(s.base->state(), att.state());
+  b.Connect(att.attitude(), log.AddChannel<V6>("base_est_attitude", Cols("base_est_", {"roll", "pitch", "yaw", "wx", "wy", "wz"}),
                                          {"rad", "rad", "rad", "rad/s", "rad/s", "rad/s"}));
 }
 

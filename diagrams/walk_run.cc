@@ -7,8 +7,11 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "diagrams/block_library.h"
 #include "diagrams/walk_telemetry.h"
+#include "systems/framework/diagram_spec.h"
 #include "systems/framework/input_error.h"
+#include "systems/primitives/constant.h"
 
 namespace braver {
 
@@ -59,8 +62,40 @@ WalkSummary SummarizeWalkRun(const WalkLoop& loop, const Simulator& sim, const S
 }
 
 WalkResult RunWalk(const WalkOptions& o, const FallLimits& limits, const RealtimeOptions* realtime) {
+  return RunWalkLoop(BuildWalkLoop(o), o, limits, realtime);
+}
+
+WalkLoop WalkLoopFromSpec(const std::string& path) {
+  WalkLoop loop;
+  loop.diagram = BuildDiagramFromSpecFile(path, MakeBlockLibrary());
+  auto find = [&](const char* name, const char* what) {
+    const System* s = loop.diagram->FindChild(name);
+    if (!s) throw InputError(path + ": a walk spec needs a system '" + std::string(name) + "' (" + what + ")");
+    return s;
+  };
+  loop.plant = dynamic_cast<const BraverPlant*>(find("plant", "the BraverPlant"));
+  loop.log = dynamic_cast<const LogSink*>(find("log", "the LogSink"));
+  loop.controller = find("controller", "the controller diagram");
+  if (!loop.plant || !loop.log) throw InputError(path + ": its 'plant' must be a BraverPlant and its 'log' a LogSink");
+  if (!dynamic_cast<const Constant<3>*>(find("velocity_command", "a Constant of size 3: vx, vy, yaw rate")))
+    throw InputError(path + ": its 'velocity_command' must be a Constant of size 3 (vx m/s, vy m/s, yaw rate rad/s)");
+  loop.tau = loop.controller->GetOutput<Eigen::Matrix<double, 6, 1>>("tau");
+  loop.command = loop.controller->GetOutput<JointCommand>("joint_command");
+  loop.model = std::make_unique<RobotModel>(loop.plant->model());
+  for (const auto& c : loop.log->columns()) {
+    const auto x = c.rfind("_x");
+    if (c.rfind("f_ext_", 0) == 0 && x == c.size() - 2 && c != "f_ext_true_x") loop.observer_names.push_back(c.substr(6, x - 6));
+  }
+  return loop;
+}
+
+Eigen::Vector3d SpecVelocityCommand(const WalkLoop& loop) {
+  return static_cast<const Constant<3>&>(*loop.diagram->FindChild("velocity_command")).value();
+}
+
+WalkResult RunWalkLoop(WalkLoop loop, const WalkOptions& o, const FallLimits& limits, const RealtimeOptions* realtime) {
   WalkResult r;
-  r.loop = BuildWalkLoop(o);
+  r.loop = std::move(loop);
   r.sim = std::make_unique<Simulator>(*r.loop.diagram);
   AddFallDetector(*r.sim, *r.loop.plant, limits);
   const auto start = std::chrono::steady_clock::now();

@@ -29,6 +29,20 @@ struct WalkResult {
 
 WalkResult RunWalk(const WalkOptions& options, const FallLimits& limits = {}, const RealtimeOptions* realtime = nullptr);
 
+// RunWalk on a loop built elsewhere (from a text spec): `options` gives the duration, the
+// controller period (pacing), the commanded speed or profile (the summary's drift) and the engine.
+WalkResult RunWalkLoop(WalkLoop loop, const WalkOptions& options, const FallLimits& limits = {},
+                       const RealtimeOptions* realtime = nullptr);
+
+// A walking loop from a text spec (diagrams/specs/walk*.yaml: `braver run walk --spec FILE`). Its
+// systems are found by name: `plant` (BraverPlant), `controller` (outputs tau and joint_command),
+// `log` (LogSink), `velocity_command` (Constant<3>: vx, vy m/s, yaw rate rad/s); an InputError
+// names the one that is missing or of another kind. `observer_names` are read from the log's
+// f_ext_<name>_x columns.
+WalkLoop WalkLoopFromSpec(const std::string& path);
+// The command of a spec's velocity_command block: (vx, vy, yaw rate).
+Eigen::Vector3d SpecVelocityCommand(const WalkLoop& loop);
+
 // The pieces of RunWalk, for callers that step the loop themselves (the Python module):
 // the divergence and fall detectors as stop conditions "diverged" and "fell" (checked every 4
 // base steps), and the summary of

@@ -58,12 +58,14 @@ systems:
         inputs:
           state: [robot_model.state, joint_feedback.state]
           external_wrench: [trunk_planner.external_wrench, foot_placement.external_wrench]  # W_ext of eq. 21
+          load: gait_scheduler.load                       # the sensed load the gait's start shifts against
           command: command_limit.in
         outputs:
           tau: joint_feedback.tau
           joint_command: torque_qp.command
           body: trunk_planner.body
           gait: gait_scheduler.gait
+          model: robot_model.model                        # the model at the state read (for observers)
   - {name: velocity_command, type: Constant, size: 3, value: [0.05, 0, 0], period: 0.002}
   - {name: disturbance, type: DisturbanceSource, disturbances: [], period: 0.002}
   - {name: telemetry, type: WalkTelemetry}

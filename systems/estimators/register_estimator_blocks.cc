@@ -8,6 +8,7 @@
 #include "systems/estimators/base_state_estimator.h"
 #include "systems/estimators/com_force_estimator.h"
 #include "systems/estimators/com_torque_estimator.h"
+#include "systems/estimators/estimator_health.h"
 #include "systems/estimators/interaction_force_estimator.h"
 #include "systems/estimators/mahony_filter.h"
 #include "systems/estimators/momentum_observer.h"
@@ -30,6 +31,7 @@ std::unique_ptr<System> Construct(const Params& p, A&&... args) {
 }  // namespace
 
 void RegisterEstimatorBlocks(BlockRegistry& r) {
+  r.RegisterLogType<EstimatorHealth>("EstimatorHealth");
   r.Register("InteractionForceEstimator",
              "ground reaction forces from joint torques and motion: GM observer on the joint rows, (S J')^-1 (eqs. 2-7)",
              [](const std::string& name, const Params& p) {

@@ -7,6 +7,7 @@
 
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/input_error.h"
+#include "systems/framework/spec_overlay.h"
 
 namespace braver {
 namespace {
@@ -108,16 +109,7 @@ std::unique_ptr<Diagram> BuildNode(const YAML::Node& spec, const std::string& na
   return b.Build();
 }
 
-}  // namespace
-
-std::unique_ptr<Diagram> BuildDiagramFromSpecText(const std::string& text, const std::string& source,
-                                                  const BlockRegistry& registry) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML error: " + e.msg);
-  }
+std::unique_ptr<Diagram> BuildFromRoot(const YAML::Node& root, const std::string& source, const BlockRegistry& registry) {
   if (!root.IsMap()) throw InputError(source + ": a diagram spec is a YAML map with 'name' and 'systems'");
   const std::string name = root["name"] ? root["name"].Scalar() : "diagram";
   try {
@@ -129,12 +121,15 @@ std::unique_ptr<Diagram> BuildDiagramFromSpecText(const std::string& text, const
   }
 }
 
+}  // namespace
+
+std::unique_ptr<Diagram> BuildDiagramFromSpecText(const std::string& text, const std::string& source,
+                                                  const BlockRegistry& registry) {
+  return BuildFromRoot(ResolveSpecText(text, source, "."), source, registry);
+}
+
 std::unique_ptr<Diagram> BuildDiagramFromSpecFile(const std::string& path, const BlockRegistry& registry) {
-  std::ifstream f(path);
-  if (!f) throw InputError("cannot read diagram spec '" + path + "': no such file or not readable");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return BuildDiagramFromSpecText(ss.str(), path, registry);
+  return BuildFromRoot(ResolveSpecFile(path), path, registry);
 }
 
 }  // namespace braver

@@ -14,7 +14,8 @@
 //     inputs:  {u: lpf.u}        # diagram input name: inner input (a list feeds several)
 //     outputs: {y: lpf.y}
 //
-// Every key of a block entry other than name/type/diagram is a parameter of its factory.
+// Every key of a block entry other than name/type/diagram is a parameter of its factory. A spec
+// may instead extend another and list its differences (`extends`: spec_overlay.h).
 // Errors name the file and line, and the block or port.
 #include <memory>
 #include <string>

@@ -46,6 +46,8 @@ class LogSink final : public System {
   int Column(const std::string& name) const;
   long num_rows(const Context& ctx) const;
   long dropped_rows(const Context& ctx) const;
+  // The rows it holds before it drops any.
+  long capacity_rows() const { return capacity_rows_; }
   // Entry of row `row`, column `col`.
   double value(const Context& ctx, long row, int col) const;
   // One column over all rows.

@@ -11,18 +11,26 @@ void AddVectorChannel(LogSink& sink, const std::string& name, const std::vector<
   sink.AddChannel<Eigen::Matrix<double, N, 1>>(name, cols, units);
 }
 
-std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
+std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p, const LogChannelTypes& types) {
   auto sink = std::make_unique<LogSink>(name, p.GetDouble("period"), p.GetDouble("max_duration", 60.0));
   const YAML::Node channels = p.GetNode("channels");
   if (!channels || !channels.IsSequence() || channels.size() == 0) {
-    p.Fail("channels", "must be a list of {name, size[, columns, units]}");
+    p.Fail("channels", "must be a list of {name, size[, columns, units]} or {name, type[, columns, units]}");
   }
   for (const YAML::Node& c : channels) {
     if (!c.IsMap() || !c["name"]) p.Fail("channels", "entries need a 'name'");
     const std::string ch = c["name"].Scalar();
     // The channel's own keys, read with the same typed getters (and errors) as a block's.
     const Params cp(c, p.where() + ", parameter 'channels', channel '" + ch + "'", {"name"});
-    const int size = cp.GetInt("size", 1);
+    const std::string type = cp.GetString("type", "");
+    const auto typed = types.types.find(type);
+    if (!type.empty() && typed == types.types.end()) {
+      std::string known;
+      for (const auto& [k, v] : types.types) known += (known.empty() ? "" : ", ") + k;
+      cp.Fail("type", "is '" + type + "', not a loggable type; known: " + (known.empty() ? "none" : known) + " (or give a size for a vector)");
+    }
+    if (!type.empty() && cp.Has("size")) cp.Fail("size", "is given by the channel's type '" + type + "'");
+    const int size = type.empty() ? cp.GetInt("size", 1) : typed->second.first;
     if (size < 1) cp.Fail("size", "must be >= 1, got " + std::to_string(size));
     const YAML::Node col_node = cp.GetNode("columns");
     const YAML::Node unit_node = cp.GetNode("units");
@@ -43,6 +51,11 @@ std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
     }
     const bool scalar = cp.GetBool("scalar", false);  // a `double` port instead of Vector<1>
     cp.CheckAllUsed();
+    if (!type.empty()) {
+      if (cols.size() != static_cast<std::size_t>(size)) cp.Fail("columns", "must name the " + std::to_string(size) + " columns of a " + type);
+      typed->second.second(*sink, ch, cols, units);
+      continue;
+    }
     if (scalar) {
       sink->AddChannel<double>(ch, cols, units);
       continue;
@@ -64,7 +77,10 @@ std::unique_ptr<System> MakeLogSink(const std::string& name, const Params& p) {
 }  // namespace
 
 void RegisterFrameworkBlocks(BlockRegistry& registry) {
-  registry.Register("LogSink", "records its inputs at its period; writes CSV", MakeLogSink);
+  std::shared_ptr<LogChannelTypes> types = registry.log_types();
+  registry.Register("LogSink", "records its inputs at its period; writes CSV", [types](const std::string& name, const Params& p) {
+    return MakeLogSink(name, p, *types);
+  });
 }
 
 }  // namespace braver

@@ -35,6 +35,7 @@ std::unique_ptr<System> Construct(const Params& p, const std::string& name, cons
 }  // namespace
 
 void RegisterSensorBlocks(BlockRegistry& r) {
+  r.RegisterLogType<ImuSample>("ImuSample");
   r.Register("ImuModel",
              "IMU at the torso origin: f = R'(a - g) + bias + noise, omega = R' w + bias + noise, R; "
              "in torso (TorsoMotion), out sample (ImuSample)",

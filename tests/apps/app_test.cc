@@ -76,6 +76,26 @@ TEST(App, GraphWritesSvgPngAndDot) {
 
 // Each wiring of the estimators draws: the named variants and any `run walk` flags with --graph
 // (which draws and exits without running). The DOT names the blocks of the chosen wiring.
+// `run walk --spec FILE` runs the loop a spec wires: the same log as the flags it stands for;
+// a wiring flag beside --spec and a duration longer than the spec's log are refused.
+TEST(App, RunWalkSpecGivesTheLogOfItsFlags) {
+  const std::string dir = testing::TempDir() + "/app_spec";
+  testing::internal::CaptureStdout();
+  ASSERT_EQ(RunBraver({"run", "walk", "--spec", "walk_lowlag_compensated.yaml", "--duration", "1.5", "--out", dir + "/spec"}), 0);
+  ASSERT_EQ(RunBraver({"run", "walk", "--estimator", "lowlag", "--compensation", "on", "--duration", "1.5", "--out", dir + "/flags"}), 0);
+  ASSERT_EQ(RunBraver({"compare-logs", dir + "/spec/log.csv", dir + "/flags/log.csv", "--tol", "0"}), 0);
+  testing::internal::GetCapturedStdout();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "walk", "--spec", "walk.yaml", "--compensation", "on", "--validate"}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("--compensation does not apply with --spec"));
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "walk", "--spec", "walk.yaml", "--duration", "31", "--validate"}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("longer than the spec's log holds (30"));
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(RunBraver({"run", "walk", "--spec", "nosuch.yaml", "--validate"}), 2);
+  EXPECT_THAT(testing::internal::GetCapturedStderr(), testing::HasSubstr("cannot read diagram spec 'nosuch.yaml'"));
+}
+
 TEST(App, EveryEstimatorWiringDraws) {
   const std::string dir = testing::TempDir() + "/app_variants";
   std::filesystem::create_directories(dir);
