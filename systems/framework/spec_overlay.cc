@@ -121,8 +121,10 @@ YAML::Node Resolve(const std::string& text, const std::string& source, const std
 
 YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std::string& base_dir, int depth) {
   const std::string file = (std::filesystem::path(base_dir) / overlay["extends"].Scalar()).lexically_normal().string();
-  std::ifstream f(file);
-  if (!f) throw InputError(At(source, overlay["extends"]) + ": cannot read the spec it extends, '" + file + "'");
+  std::error_code ec;
+  std::ifstream f;
+  if (std::filesystem::is_regular_file(file, ec)) f.open(file);  // not a device or a folder
+  if (!f) throw InputError(At(source, overlay["extends"]) + ": cannot read the spec it extends, '" + file + "' (a spec file)");
   std::stringstream text;
   text << f.rdbuf();
   YAML::Node base = Resolve(text.str(), file, std::filesystem::path(file).parent_path().string(), depth + 1);
@@ -181,7 +183,9 @@ YAML::Node ResolveSpecText(const std::string& text, const std::string& source, c
 }
 
 YAML::Node ResolveSpecFile(const std::string& path) {
-  std::ifstream f(path);
+  std::error_code ec;
+  std::ifstream f;
+  if (std::filesystem::is_regular_file(path, ec)) f.open(path);  // not a device or a folder
   if (!f) throw InputError("cannot read diagram spec '" + path + "': no such file or not readable");
   std::stringstream ss;
   ss << f.rdbuf();

@@ -98,6 +98,7 @@ TEST_F(SpecOverlay, AChainOfExtendsAppliesInOrder) {
 
 TEST_F(SpecOverlay, ReferencesToWhatTheBaseLacksAreErrors) {
   EXPECT_THAT(ErrorOf("extends: nosuch.yaml\n"), HasSubstr("cannot read the spec it extends"));
+  EXPECT_THAT(ErrorOf("extends: /dev/zero\n"), HasSubstr("cannot read the spec it extends"));
   EXPECT_THAT(ErrorOf("extends: base.yaml\nset: {nosuch: {k: 1}}\n"), HasSubstr("the base spec has no system 'nosuch'"));
   EXPECT_THAT(ErrorOf("extends: base.yaml\nset: {gain/x: {k: 1}}\n"), HasSubstr("system 'gain' is not a nested diagram"));
   EXPECT_THAT(ErrorOf("extends: base.yaml\nset: {gain: {type: Adder}}\n"), HasSubstr("set cannot change a system's 'type'"));
