@@ -124,7 +124,7 @@ YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std
   std::error_code ec;
   std::ifstream f;
   if (std::filesystem::is_regular_file(file, ec)) f.open(file);  // not a device or a folder
-  if (!f) throw InputError(At(source, overlay["extends"]) + ": cannot read the spec it extends, '" + file + "' (a spec file)");
+  if (!f.is_open() || !f) throw InputError(At(source, overlay["extends"]) + ": cannot read the spec it extends, '" + file + "' (a spec file)");
   std::stringstream text;
   text << f.rdbuf();
   YAML::Node base = Resolve(text.str(), file, std::filesystem::path(file).parent_path().string(), depth + 1);
@@ -186,7 +186,7 @@ YAML::Node ResolveSpecFile(const std::string& path) {
   std::error_code ec;
   std::ifstream f;
   if (std::filesystem::is_regular_file(path, ec)) f.open(path);  // not a device or a folder
-  if (!f) throw InputError("cannot read diagram spec '" + path + "': no such file or not readable");
+  if (!f.is_open() || !f) throw InputError("cannot read diagram spec '" + path + "': no such file or not readable");
   std::stringstream ss;
   ss << f.rdbuf();
   return ResolveSpecText(ss.str(), path, std::filesystem::path(path).parent_path().string());
