@@ -15,8 +15,8 @@
 #include <Eigen/Core>
 
 #include "apps/cli.h"
-#include "plants/robot_model.h"
-#include "plants/urdf_model.h"
+#include "systems/model/robot_model.h"
+#include "systems/model/urdf_model.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {

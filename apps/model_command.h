@@ -1,5 +1,5 @@
 #pragma once
-// `braver model`: the controller-side robot model (plants/robot_model.h) evaluated at one state,
+// `braver model`: the controller-side robot model (systems/model/robot_model.h) evaluated at one state,
 // printed as one JSON object, for checking the dynamics against another engine or tool.
 //
 //   braver model --random SEED --json [--urdf FILE]   a seeded random state

@@ -4,7 +4,7 @@
 #   P/include/braver/<folder>/*.h                 their headers (#include "systems/framework/system.h")
 #   P/share/braver/{plants/models,diagrams/config,diagrams/specs,scripts}   the data the program reads
 #   P/lib/cmake/braver/braverConfig.cmake         find_package(braver CONFIG): braver::framework,
-#                                                 braver::primitives, ..., braver::diagrams, braver::app
+#                                                 braver::primitives, braver::model, ..., braver::diagrams, braver::app
 include(CMakePackageConfigHelpers)
 
 install(TARGETS braver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

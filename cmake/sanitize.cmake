@@ -50,7 +50,7 @@ endif()
 # (tests/fuzz: the URDF loader, the disturbance grammar, the plant and controller configs and
 # their checks, diagram specs and the block parameters, the sweep file, the model state JSON).
 set(BRAVER_FUZZ_COVERAGE_DIRS systems/framework systems/primitives diagrams sweeps apps)
-set(BRAVER_FUZZ_COVERAGE_SOURCES plants/urdf_model.cc plants/disturbance_spec.cc plants/plant_config.cc
+set(BRAVER_FUZZ_COVERAGE_SOURCES systems/model/urdf_model.cc plants/disturbance_spec.cc plants/plant_config.cc
     plants/model_error.cc plants/register_plant_blocks.cc systems/controllers/controller_config_check.cc
     systems/controllers/register_controller_blocks.cc systems/estimators/register_estimator_blocks.cc
     systems/sensors/register_sensor_blocks.cc)

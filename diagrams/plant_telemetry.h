@@ -8,7 +8,7 @@
 // Inputs: state (RobotState), contact (ContactTruth). Every output reads its input directly.
 #include <string>
 
-#include "plants/plant_ports.h"
+#include "systems/model/plant_ports.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
 

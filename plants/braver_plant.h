@@ -26,7 +26,7 @@
 #include <string>
 
 #include "plants/plant_config.h"
-#include "plants/plant_ports.h"
+#include "systems/model/plant_ports.h"
 #include "plants/plant_simulation.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"

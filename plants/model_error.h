@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -23,7 +23,7 @@
 //                contact parameters above (no broadphase: nothing else may collide).
 #include "plants/mujoco_urdf_loader.h"
 #include "plants/plant_config.h"
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -11,7 +11,7 @@
 
 #include "plants/foot_contact_model.h"
 #include "plants/mujoco_builder.h"
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/rope.h"
 #include "systems/framework/input_error.h"
 

@@ -26,8 +26,8 @@
 
 #include "plants/plant_config.h"
 #include "plants/plant_simulation.h"
-#include "plants/plant_state.h"
-#include "plants/urdf_model.h"
+#include "systems/model/plant_state.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -27,7 +27,7 @@
 #include <memory>
 #include <string>
 
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "plants/mujoco_plant.h"
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/simbody_plant.h"
 #include "systems/framework/input_error.h"
 

@@ -3,7 +3,7 @@
 // MujocoPlant), plain C++ without the framework. Same coordinates, inputs and outputs on every
 // engine; only the contact model and the integrator's details differ (see each engine's header).
 //
-// Coordinates (the project's convention, plants/robot_model.h): q (7 + n) = [torso position (m,
+// Coordinates (the project's convention, systems/model/robot_model.h): q (7 + n) = [torso position (m,
 // world), torso quaternion w x y z (torso to world), joints]; v (6 + n) = [torso angular velocity
 // (rad/s, world), torso origin velocity (m/s, world), joint rates].
 //
@@ -19,8 +19,8 @@
 #include <Eigen/Geometry>
 
 #include "plants/plant_config.h"
-#include "plants/plant_state.h"
-#include "plants/urdf_model.h"
+#include "systems/model/plant_state.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -24,7 +24,7 @@
 #include <Eigen/Geometry>
 
 #include "plants/plant_config.h"
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace SimTK {
 class SimbodyMatterSubsystem;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "plants/foot_contact_model.h"
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/rope.h"
 #include "plants/simbody_builder.h"
 #include "systems/framework/input_error.h"

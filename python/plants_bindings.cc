@@ -3,9 +3,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "plants/plant_ports.h"
-#include "plants/robot_model.h"
-#include "plants/urdf_model.h"
+#include "systems/model/plant_ports.h"
+#include "systems/model/robot_model.h"
+#include "systems/model/urdf_model.h"
 #include "python/bindings.h"
 #include "python/port_values.h"
 #include "systems/framework/input_error.h"
@@ -27,7 +27,7 @@ int Foot(const RobotModel& m, py::handle foot) {
                    " or a foot link name: " + names);
 }
 
-const char* kRobotModelDoc = R"(The controller's contact-free rigid-body model (plants/robot_model.h), from a URDF.
+const char* kRobotModelDoc = R"(The controller's contact-free rigid-body model (systems/model/robot_model.h), from a URDF.
 
     m = braver.RobotModel()          # plants/models/braver.urdf; or RobotModel("my.urdf")
     m.update(q, v)

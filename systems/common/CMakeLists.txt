@@ -1,1 +1,1 @@
-braver_library(braver_common braver_plants)
+braver_library(braver_common braver_model)

@@ -1,8 +1,8 @@
 #pragma once
-// ModelView: a read-only view of the robot model (plants/robot_model.h: M, h, foot Jacobians and
+// ModelView: a read-only view of the robot model (systems/model/robot_model.h: M, h, foot Jacobians and
 // J-dot v, CoM, centroidal inertia) evaluated at this tick's state. Made by the controllers'
 // RobotModelBlock and read by controllers and estimators alike (no copies of the matrices).
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 
 namespace braver {
 

@@ -1,1 +1,1 @@
-braver_library(braver_controllers braver_common braver_framework braver_plants braver_solvers)
+braver_library(braver_controllers braver_common braver_framework braver_model braver_solvers)

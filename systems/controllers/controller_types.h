@@ -3,14 +3,14 @@
 // joints, nv = 12). World frame z up; SI units. Leg/foot index 0 = left, 1 = right.
 #include <Eigen/Core>
 
-#include "plants/plant_ports.h"
+#include "systems/model/plant_ports.h"
 #include "systems/common/gait_state.h"
 #include "systems/common/robot_dimensions.h"
 #include "systems/framework/log_traits.h"
 
 namespace braver {
 
-// RobotState (q, v) is defined with the plant's ports: plants/plant_ports.h.
+// RobotState (q, v) is defined with the plant's ports: systems/model/plant_ports.h.
 // GaitState (the gait scheduler output) is in systems/common/gait_state.h.
 
 // Foot placement output: where each swing foot lifted off and where it will touch down.

@@ -1,7 +1,7 @@
 #include "systems/controllers/register_controller_blocks.h"
 
-#include "plants/robot_model.h"
-#include "plants/urdf_model.h"
+#include "systems/model/robot_model.h"
+#include "systems/model/urdf_model.h"
 #include "solvers/ipopt_qp_solver.h"
 #include "systems/controllers/command_rate_limiter.h"
 #include "systems/controllers/controller_params.h"

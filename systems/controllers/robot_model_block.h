@@ -1,5 +1,5 @@
 #pragma once
-// RobotModelBlock: evaluates the controller's robot model (plants/robot_model.h: M, h, foot
+// RobotModelBlock: evaluates the controller's robot model (systems/model/robot_model.h: M, h, foot
 // Jacobians and J-dot v, CoM, centroidal inertia) once per tick from the robot state, and
 // passes a read-only view of it to every controller block (no copies of the matrices). Each
 // Context gets its own RobotModel made from the prototype's URDF model.
@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "systems/common/model_view.h"
 #include "systems/controllers/controller_types.h"
 #include "systems/framework/context.h"

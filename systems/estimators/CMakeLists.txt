@@ -1,1 +1,1 @@
-braver_library(braver_estimators braver_common braver_framework braver_plants braver_primitives braver_sensors)
+braver_library(braver_estimators braver_common braver_framework braver_model braver_primitives braver_sensors)

@@ -47,8 +47,8 @@
 
 #include <Eigen/Core>
 
-#include "plants/plant_ports.h"
-#include "plants/robot_model.h"
+#include "systems/model/plant_ports.h"
+#include "systems/model/robot_model.h"
 #include "systems/estimators/leg_kinematics.h"
 #include "systems/estimators/step_cache.h"
 #include "systems/common/gait_state.h"

@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

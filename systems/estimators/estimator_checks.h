@@ -5,7 +5,7 @@
 // joint block of its foot Jacobian. None of them allocates.
 #include <Eigen/Core>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "systems/common/gait_state.h"
 #include "systems/common/robot_dimensions.h"
 #include "systems/estimators/imu_reading.h"

@@ -15,7 +15,7 @@
 // theta_dot). Allocation-free; no mutable state (one object serves every Context).
 #include <Eigen/Core>
 
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver {
 

@@ -54,7 +54,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/plant_ports.h"
+#include "systems/model/plant_ports.h"
 #include "systems/estimators/estimator_health.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"

@@ -3,7 +3,7 @@
 #include <memory>
 #include <sstream>
 
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 #include "systems/estimators/angular_acceleration_kf.h"
 #include "systems/estimators/base_state_estimator.h"
 #include "systems/estimators/com_force_estimator.h"

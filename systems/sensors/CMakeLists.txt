@@ -1,1 +1,1 @@
-braver_library(braver_sensors braver_framework braver_plants braver_primitives)
+braver_library(braver_sensors braver_framework braver_model braver_primitives)

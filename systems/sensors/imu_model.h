@@ -30,7 +30,7 @@
 
 #include <Eigen/Core>
 
-#include "plants/plant_ports.h"
+#include "systems/model/plant_ports.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"
 #include "systems/primitives/normal_sampler.h"

@@ -14,7 +14,7 @@
 #include <random>
 #include <vector>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/simbody_plant.h"
 
 namespace braver {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "plants/plant_ports.h"
-#include "plants/robot_model.h"
+#include "systems/model/plant_ports.h"
+#include "systems/model/robot_model.h"
 #include "systems/controllers/controller_types.h"
 #include "systems/framework/context.h"
 #include "systems/framework/system.h"

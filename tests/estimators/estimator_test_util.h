@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "plants/plant_ports.h"
-#include "plants/robot_model.h"
+#include "systems/model/plant_ports.h"
+#include "systems/model/robot_model.h"
 #include "systems/controllers/controller_types.h"
 #include "systems/controllers/robot_model_block.h"
 #include "systems/estimators/imu_reading.h"

@@ -8,7 +8,7 @@
 
 #include <Eigen/Geometry>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {

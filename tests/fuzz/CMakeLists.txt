@@ -7,7 +7,7 @@ set(_fuzz_targets
     disturbance braver_plants
     controller_config braver_diagrams
     diagram_spec braver_diagrams
-    urdf braver_plants
+    urdf braver_model
     model_state braver_app_lib
     sweep_file braver_sweeps)
 list(LENGTH _fuzz_targets _n)

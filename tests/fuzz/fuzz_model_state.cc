@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 
 #include "apps/model_command.h"
-#include "plants/robot_model.h"
-#include "plants/urdf_model.h"
+#include "systems/model/robot_model.h"
+#include "systems/model/urdf_model.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

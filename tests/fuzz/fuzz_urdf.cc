@@ -1,10 +1,10 @@
 // libFuzzer harness: URDF text through our urdfdom-based loader and its checks
-// (plants/urdf_model.h) and the controller's robot model built from it (plants/robot_model.h).
+// (systems/model/urdf_model.h) and the controller's robot model built from it (systems/model/robot_model.h).
 // A model that loads must evaluate to finite dynamics at its zero state.
 #include <Eigen/Core>
 
-#include "plants/robot_model.h"
-#include "plants/urdf_model.h"
+#include "systems/model/robot_model.h"
+#include "systems/model/urdf_model.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

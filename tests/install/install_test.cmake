@@ -21,7 +21,7 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 foreach(f bin/braver lib/cmake/braver/braverConfig.cmake share/braver/plants/models/braver.urdf
           share/braver/diagrams/config/controller.yaml share/braver/diagrams/specs/closed_loop.yaml
           share/braver/scripts/plot_log.py include/braver/systems/framework/system.h
-          include/braver/systems/common/gait_state.h include/braver/diagrams/walk_run.h)
+          include/braver/systems/common/gait_state.h include/braver/systems/model/robot_model.h include/braver/diagrams/walk_run.h)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install lacks ${f}")
   endif()

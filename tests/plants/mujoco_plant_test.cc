@@ -9,7 +9,7 @@
 #include <cmath>
 #include <random>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/simbody_plant.h"
 #include "systems/framework/input_error.h"
 #include "tests/plants/plant_test_util.h"

@@ -29,7 +29,7 @@
 #include <Eigen/Geometry>
 
 #include "plants/mujoco_urdf_loader.h"
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 namespace braver::testing {
 

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "tests/plants/plant_test_util.h"
 
 namespace braver {

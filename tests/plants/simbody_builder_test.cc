@@ -7,7 +7,7 @@
 
 #include <random>
 
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 #include "plants/simbody_plant.h"
 #include "systems/framework/data_path.h"
 

@@ -1,6 +1,7 @@
 // A user's program against an installed braver: composes a diagram from the installed block
 // library (a low-pass filter feeding a moving average, by the registry's names), checks its
-// steady state against the closed form, then runs a short closed-loop walk of BRAVER. It reads
+// steady state against the closed form, evaluates the robot model (braver::model) at the nominal
+// stance, then runs a short closed-loop walk of BRAVER. It reads
 // the URDF and the controller config from the installed data folder ($BRAVER_DATA_DIR) and
 // prints what it used. Exit 0 when every check holds, 1 otherwise.
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "systems/framework/data_path.h"
 #include "systems/framework/diagram_spec.h"
 #include "systems/framework/simulator.h"
+#include "systems/model/robot_model.h"
 
 int main() {
   using namespace braver;
@@ -33,6 +35,14 @@ connections:
   const double y = sim.context().Of(lowpass).output(y_port)(0);
   std::cout << "low-pass after 2 s: " << y << " (closed form 2.0)\n";
   if (std::abs(y - 2.0) > 1e-9) return 1;
+
+  // The model layer alone: BRAVER's mass from the installed URDF, its M at the zero state.
+  RobotModel model(UrdfModel::BraverUrdfPath());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq());
+  q[3] = 1.0;
+  model.Update(q, Eigen::VectorXd::Zero(model.nv()));
+  std::cout << "model: " << model.num_joints() << " joints, " << model.total_mass() << " kg\n";
+  if (model.num_joints() != 6 || std::abs(model.mass_matrix()(3, 3) - model.total_mass()) > 1e-9) return 1;
 
   WalkOptions options;
   options.duration_s = 1.5;

@@ -1,4 +1,4 @@
-#include "plants/robot_model.h"
+#include "systems/model/robot_model.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

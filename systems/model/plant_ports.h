@@ -3,7 +3,7 @@
 // World frame z up; SI units.
 #include <Eigen/Core>
 
-#include "plants/plant_state.h"
+#include "systems/model/plant_state.h"
 
 namespace braver {
 

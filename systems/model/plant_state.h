@@ -11,7 +11,7 @@ namespace braver {
 struct PlantState {
   double time = 0.0;  // s
 
-  // Generalized coordinates in the project's convention (see plants/robot_model.h):
+  // Generalized coordinates in the project's convention (see systems/model/robot_model.h):
   Eigen::VectorXd q;  // 7 + n: torso position (m, world), quaternion w x y z, joints (rad or m)
   Eigen::VectorXd v;  // 6 + n: torso angular velocity (rad/s, world), torso origin velocity
                       //        (m/s, world), joint rates (rad/s or m/s)

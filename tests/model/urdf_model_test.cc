@@ -1,4 +1,4 @@
-#include "plants/urdf_model.h"
+#include "systems/model/urdf_model.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
