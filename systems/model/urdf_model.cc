@@ -138,6 +138,280 @@ struct XmlJoint {
   int order = 0;
 };
 
+// The tree as the XML writes it (document order; urdfdom keeps alphabetical maps).
+struct XmlTree {
+  std::vector<std::string> link_names;
+  std::set<std::string> link_set;
+  std::vector<XmlJoint> joints;
+  std::map<std::string, int> parent_joint_of;  // child link -> index into joints
+  // Children of each link in document order of their joints.
+  std::map<std::string, std::vector<int>> child_joints;
+};
+
+void ReadXmlLinks(const TiXmlElement& robot, const std::string& src, XmlTree* tree) {
+  for (const TiXmlElement* e = robot.FirstChildElement("link"); e;
+       e = e->NextSiblingElement("link")) {
+    const char* n = e->Attribute("name");
+    if (n == nullptr || std::string(n).empty()) {
+      throw InputError(src + ": a <link> at line " + std::to_string(e->Row()) +
+                       " has no name attribute: add name=\"...\".");
+    }
+    if (!tree->link_set.insert(n).second) {
+      throw InputError(src + ": two links are named '" + std::string(n) +
+                       "': link names must be unique.");
+    }
+    tree->link_names.push_back(n);
+  }
+  if (tree->link_names.empty()) throw InputError(src + ": the robot has no <link>.");
+}
+
+// One <joint> element, checked against the links read so far and the joints before it.
+void ReadXmlJoint(const TiXmlElement& e, const std::string& src, std::set<std::string>* joint_set,
+                  XmlTree* tree) {
+  XmlJoint j;
+  j.order = static_cast<int>(tree->joints.size());
+  const char* n = e.Attribute("name");
+  const std::string at = " (line " + std::to_string(e.Row()) + ")";
+  if (n == nullptr || std::string(n).empty()) {
+    throw InputError(src + ": a <joint>" + at + " has no name attribute: add name=\"...\".");
+  }
+  j.name = n;
+  if (!joint_set->insert(j.name).second) {
+    throw InputError(src + ": two joints are named '" + j.name + "': joint names must be unique.");
+  }
+  const char* t = e.Attribute("type");
+  j.type = t ? t : "";
+  const TiXmlElement* p = e.FirstChildElement("parent");
+  const TiXmlElement* c = e.FirstChildElement("child");
+  const char* pl = p ? p->Attribute("link") : nullptr;
+  const char* cl = c ? c->Attribute("link") : nullptr;
+  if (pl == nullptr || cl == nullptr) {
+    throw InputError(src + ": joint '" + j.name + "'" + at +
+                     " needs <parent link=\"...\"/> and <child link=\"...\"/>.");
+  }
+  j.parent = pl;
+  j.child = cl;
+  for (const std::string* l : {&j.parent, &j.child}) {
+    if (!tree->link_set.count(*l)) {
+      throw InputError(src + ": joint '" + j.name + "' names link '" + *l +
+                       "', which is not defined: add <link name=\"" + *l +
+                       "\"> or fix the name.");
+    }
+  }
+  if (j.parent == j.child) {
+    throw InputError(src + ": joint '" + j.name + "' joins link '" + j.child + "' to itself.");
+  }
+  auto [it, fresh] = tree->parent_joint_of.emplace(j.child, j.order);
+  if (!fresh) {
+    throw InputError(src + ": link '" + j.child + "' has two parents (joints '" +
+                     tree->joints[it->second].name + "' and '" + j.name +
+                     "'): a URDF is a tree; remove one of the joints (closed loops are not " +
+                     "supported).");
+  }
+  tree->joints.push_back(j);
+}
+
+// Structure from the XML itself (document order, clear messages).
+XmlTree ReadXmlTree(const std::string& xml, const std::string& src) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    throw InputError(src + ": XML error at line " + std::to_string(doc.ErrorRow()) +
+                     ", column " + std::to_string(doc.ErrorCol()) + ": " + doc.ErrorDesc() +
+                     ". Fix the XML (an unclosed tag or a missing quote is the usual cause).");
+  }
+  const TiXmlElement* robot = doc.RootElement();
+  if (robot == nullptr || std::string(robot->Value()) != "robot") {
+    throw InputError(src + ": the root element must be <robot name=\"...\">.");
+  }
+  XmlTree tree;
+  ReadXmlLinks(*robot, src, &tree);
+  std::set<std::string> joint_set;
+  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    ReadXmlJoint(*e, src, &joint_set, &tree);
+  }
+  for (const XmlJoint& j : tree.joints) tree.child_joints[j.parent].push_back(j.order);
+  return tree;
+}
+
+// The links reachable from `root` (itself included).
+std::set<std::string> Subtree(XmlTree* tree, const std::string& root) {
+  std::set<std::string> seen;
+  std::vector<std::string> stack{root};
+  while (!stack.empty()) {
+    std::string l = stack.back();
+    stack.pop_back();
+    if (!seen.insert(l).second) continue;
+    for (int ji : tree->child_joints[l]) stack.push_back(tree->joints[ji].child);
+  }
+  return seen;
+}
+
+// The root: the link that is nobody's child with the largest subtree; every link must be in it.
+std::string FindRoot(XmlTree* tree, const std::string& src) {
+  std::string root;
+  int root_size = 0;
+  for (const std::string& l : tree->link_names) {
+    if (tree->parent_joint_of.count(l)) continue;
+    const int size = static_cast<int>(Subtree(tree, l).size());
+    if (size > root_size) {
+      root = l;
+      root_size = size;
+    }
+  }
+  if (root.empty()) {
+    throw InputError(src + ": every link is the child of a joint, so there is no root link " +
+                     "(the joints form a cycle). A URDF must be a tree.");
+  }
+  if (root_size != static_cast<int>(tree->link_names.size())) {
+    const std::set<std::string> reachable = Subtree(tree, root);
+    for (const std::string& l : tree->link_names) {
+      if (!reachable.count(l)) {
+        throw InputError(src + ": link '" + l + "' is not connected to the tree rooted at '" +
+                         root + "': add a joint with <child link=\"" + l +
+                         "\"/> to attach it, or remove it.");
+      }
+    }
+  }
+  return root;
+}
+
+// A massless "world" root with a single floating joint: its child floats instead.
+std::string FloatingRoot(const urdf::ModelInterface& urdf, XmlTree* tree, const std::string& root,
+                         const std::string& src) {
+  urdf::LinkConstSharedPtr r = urdf.getLink(root);
+  const std::vector<int>& kids = tree->child_joints[root];
+  bool floating_child = kids.size() == 1 && tree->joints[kids[0]].type == "floating";
+  if (!r->inertial && floating_child) return tree->joints[kids[0]].child;
+  if (root == "world" && !r->inertial) {
+    throw InputError(src + ": the root link is 'world' without a floating joint: fixed-base " +
+                     "robots are not supported (the root floats). Remove the 'world' link " +
+                     "and its joint, or make that joint type=\"floating\".");
+  }
+  return root;
+}
+
+// The joint's limits: none for a fixed joint, open for a continuous one (a <limit> there may
+// give effort and velocity), checked for revolute and prismatic ones.
+void ReadJointLimits(const urdf::Joint& uj, const XmlJoint& xj, const std::string& jwhere,
+                     UrdfJoint* j) {
+  if (j->type == UrdfJointType::kContinuous) {
+    j->lower = -kInf;
+    j->upper = kInf;
+    j->effort = (uj.limits && uj.limits->effort > 0) ? uj.limits->effort : kInf;
+    j->velocity = (uj.limits && uj.limits->velocity > 0) ? uj.limits->velocity : kInf;
+  } else if (j->type != UrdfJointType::kFixed) {
+    if (!uj.limits) {
+      throw InputError(jwhere + ": a " + xj.type + " joint needs <limit lower=... " +
+                       "upper=... effort=... velocity=.../>.");
+    }
+    j->lower = uj.limits->lower;
+    j->upper = uj.limits->upper;
+    j->effort = uj.limits->effort;
+    j->velocity = uj.limits->velocity;
+    if (!(j->lower <= j->upper)) {
+      throw InputError(jwhere + ": <limit> lower (" + Fmt(j->lower) + ") is above upper (" +
+                       Fmt(j->upper) + ").");
+    }
+    if (!(j->effort > 0) || !(j->velocity > 0)) {
+      throw InputError(jwhere + ": <limit> effort and velocity must be > 0 (the plant " +
+                       "clamps torques to the effort limit); got effort " + Fmt(j->effort) +
+                       ", velocity " + Fmt(j->velocity) + ".");
+    }
+  }
+}
+
+// The joint from the parent link: type, origin, axis and limits.
+UrdfJoint ReadJoint(const urdf::Joint& uj, const XmlJoint& xj, const std::string& src) {
+  const std::string jwhere = src + ", joint '" + xj.name + "'";
+  UrdfJoint j;
+  j.name = xj.name;
+  j.parent_to_child = ToIsometry(uj.parent_to_joint_origin_transform);
+  switch (uj.type) {
+    case urdf::Joint::REVOLUTE: j.type = UrdfJointType::kRevolute; break;
+    case urdf::Joint::CONTINUOUS: j.type = UrdfJointType::kContinuous; break;
+    case urdf::Joint::PRISMATIC: j.type = UrdfJointType::kPrismatic; break;
+    case urdf::Joint::FIXED: j.type = UrdfJointType::kFixed; break;
+    default:
+      throw InputError(jwhere + ": joint type '" + xj.type + "' is not supported here. " +
+                       "Supported: revolute, continuous, prismatic, fixed; only the root " +
+                       "link floats (do not use floating or planar joints inside the tree).");
+  }
+  if (j.type != UrdfJointType::kFixed) {
+    Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+    if (!(axis.norm() > 1e-12)) {
+      throw InputError(jwhere + ": the <axis xyz> is zero; give a nonzero direction.");
+    }
+    j.axis = axis.normalized();
+  }
+  ReadJointLimits(uj, xj, jwhere, &j);
+  return j;
+}
+
+// The link's <inertial> (required on a link that moves) and its collision spheres.
+void ReadInertialAndSpheres(const urdf::Link& ul, const std::string& where, UrdfLink* link) {
+  if (ul.inertial) {
+    link->has_inertial = true;
+    const urdf::Inertial& in = *ul.inertial;
+    if (!(in.mass > 0.0)) {
+      throw InputError(where + ": the mass is " + Fmt(in.mass) + " kg; it must be > 0 (or " +
+                       "remove the <inertial> of a massless link on a fixed joint).");
+    }
+    Eigen::Matrix3d i_local;
+    i_local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Eigen::Isometry3d x = ToIsometry(in.origin);
+    link->inertial.mass = in.mass;
+    link->inertial.com = x.translation();
+    link->inertial.inertia = x.linear() * i_local * x.linear().transpose();
+    CheckInertia(where, link->inertial.inertia);
+  } else if (link->parent >= 0 && link->joint.type != UrdfJointType::kFixed) {
+    throw InputError(where + " has no <inertial>, but it moves on joint '" +
+                     link->joint.name + "': give it <inertial> with <mass> and <inertia> " +
+                     "(only links on fixed joints may be massless).");
+  }
+  for (const urdf::CollisionSharedPtr& c : ul.collision_array) {
+    if (!c || !c->geometry || c->geometry->type != urdf::Geometry::SPHERE) continue;
+    const auto& sphere = static_cast<const urdf::Sphere&>(*c->geometry);
+    if (!(sphere.radius > 0.0)) {
+      throw InputError(where + ": a collision sphere has radius " + Fmt(sphere.radius) +
+                       "; it must be > 0.");
+    }
+    UrdfSphere s;
+    s.center = ToIsometry(c->origin).translation();
+    s.radius = sphere.radius;
+    link->spheres.push_back(s);
+  }
+}
+
+// The links in a depth-first pre-order walk from `root`, children in document order.
+std::vector<UrdfLink> ReadLinks(const urdf::ModelInterface& urdf, XmlTree* tree,
+                                const std::string& root, const std::string& src) {
+  std::vector<UrdfLink> links;
+  std::vector<std::pair<std::string, int>> stack{{root, -1}};
+  while (!stack.empty()) {
+    auto [lname, parent] = stack.back();
+    stack.pop_back();
+    urdf::LinkConstSharedPtr ul = urdf.getLink(lname);
+    UrdfLink link;
+    link.name = lname;
+    link.parent = parent;
+    if (parent >= 0) {
+      const XmlJoint& xj = tree->joints[tree->parent_joint_of[lname]];
+      link.joint = ReadJoint(*urdf.getJoint(xj.name), xj, src);
+    }
+    ReadInertialAndSpheres(*ul, src + ", link '" + lname + "'", &link);
+    const int index = static_cast<int>(links.size());
+    if (parent >= 0) links[parent].children.push_back(index);
+    links.push_back(std::move(link));
+    const std::vector<int>& kids = tree->child_joints[lname];
+    for (auto k = kids.rbegin(); k != kids.rend(); ++k) {
+      stack.push_back({tree->joints[*k].child, index});  // reversed: first child popped first
+    }
+  }
+  return links;
+}
+
 }  // namespace
 
 std::string UrdfModel::BraverUrdfPath() {
@@ -186,132 +460,8 @@ void UrdfModel::Build(const std::string& xml) {
   const std::string src = "URDF '" + source_ + "'";
 
   CheckUtf8(xml, src);
-  // ---- Structure from the XML itself (document order, clear messages). ----
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  if (doc.Error()) {
-    throw InputError(src + ": XML error at line " + std::to_string(doc.ErrorRow()) +
-                     ", column " + std::to_string(doc.ErrorCol()) + ": " + doc.ErrorDesc() +
-                     ". Fix the XML (an unclosed tag or a missing quote is the usual cause).");
-  }
-  const TiXmlElement* robot = doc.RootElement();
-  if (robot == nullptr || std::string(robot->Value()) != "robot") {
-    throw InputError(src + ": the root element must be <robot name=\"...\">.");
-  }
-  std::vector<std::string> link_names;
-  std::set<std::string> link_set;
-  for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
-       e = e->NextSiblingElement("link")) {
-    const char* n = e->Attribute("name");
-    if (n == nullptr || std::string(n).empty()) {
-      throw InputError(src + ": a <link> at line " + std::to_string(e->Row()) +
-                       " has no name attribute: add name=\"...\".");
-    }
-    if (!link_set.insert(n).second) {
-      throw InputError(src + ": two links are named '" + std::string(n) +
-                       "': link names must be unique.");
-    }
-    link_names.push_back(n);
-  }
-  if (link_names.empty()) throw InputError(src + ": the robot has no <link>.");
-
-  std::vector<XmlJoint> joints;
-  std::map<std::string, int> parent_joint_of;  // child link -> index into joints
-  std::set<std::string> joint_set;
-  for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
-       e = e->NextSiblingElement("joint")) {
-    XmlJoint j;
-    j.order = static_cast<int>(joints.size());
-    const char* n = e->Attribute("name");
-    const std::string at = " (line " + std::to_string(e->Row()) + ")";
-    if (n == nullptr || std::string(n).empty()) {
-      throw InputError(src + ": a <joint>" + at + " has no name attribute: add name=\"...\".");
-    }
-    j.name = n;
-    if (!joint_set.insert(j.name).second) {
-      throw InputError(src + ": two joints are named '" + j.name + "': joint names must be unique.");
-    }
-    const char* t = e->Attribute("type");
-    j.type = t ? t : "";
-    const TiXmlElement* p = e->FirstChildElement("parent");
-    const TiXmlElement* c = e->FirstChildElement("child");
-    const char* pl = p ? p->Attribute("link") : nullptr;
-    const char* cl = c ? c->Attribute("link") : nullptr;
-    if (pl == nullptr || cl == nullptr) {
-      throw InputError(src + ": joint '" + j.name + "'" + at +
-                       " needs <parent link=\"...\"/> and <child link=\"...\"/>.");
-    }
-    j.parent = pl;
-    j.child = cl;
-    for (const std::string* l : {&j.parent, &j.child}) {
-      if (!link_set.count(*l)) {
-        throw InputError(src + ": joint '" + j.name + "' names link '" + *l +
-                         "', which is not defined: add <link name=\"" + *l +
-                         "\"> or fix the name.");
-      }
-    }
-    if (j.parent == j.child) {
-      throw InputError(src + ": joint '" + j.name + "' joins link '" + j.child + "' to itself.");
-    }
-    auto [it, fresh] = parent_joint_of.emplace(j.child, j.order);
-    if (!fresh) {
-      throw InputError(src + ": link '" + j.child + "' has two parents (joints '" +
-                       joints[it->second].name + "' and '" + j.name +
-                       "'): a URDF is a tree; remove one of the joints (closed loops are not " +
-                       "supported).");
-    }
-    joints.push_back(j);
-  }
-
-  // Children of each link in document order of their joints.
-  std::map<std::string, std::vector<int>> child_joints;
-  for (const XmlJoint& j : joints) child_joints[j.parent].push_back(j.order);
-
-  // The root: the link that is nobody's child with the largest subtree.
-  auto subtree_size = [&](const std::string& root) {
-    int count = 0;
-    std::vector<std::string> stack{root};
-    std::set<std::string> seen;
-    while (!stack.empty()) {
-      std::string l = stack.back();
-      stack.pop_back();
-      if (!seen.insert(l).second) continue;
-      ++count;
-      for (int ji : child_joints[l]) stack.push_back(joints[ji].child);
-    }
-    return count;
-  };
-  std::string root;
-  int root_size = 0;
-  for (const std::string& l : link_names) {
-    if (parent_joint_of.count(l)) continue;
-    const int size = subtree_size(l);
-    if (size > root_size) {
-      root = l;
-      root_size = size;
-    }
-  }
-  if (root.empty()) {
-    throw InputError(src + ": every link is the child of a joint, so there is no root link " +
-                     "(the joints form a cycle). A URDF must be a tree.");
-  }
-  if (root_size != static_cast<int>(link_names.size())) {
-    std::set<std::string> reachable;
-    std::vector<std::string> stack{root};
-    while (!stack.empty()) {
-      std::string l = stack.back();
-      stack.pop_back();
-      if (!reachable.insert(l).second) continue;
-      for (int ji : child_joints[l]) stack.push_back(joints[ji].child);
-    }
-    for (const std::string& l : link_names) {
-      if (!reachable.count(l)) {
-        throw InputError(src + ": link '" + l + "' is not connected to the tree rooted at '" +
-                         root + "': add a joint with <child link=\"" + l +
-                         "\"/> to attach it, or remove it.");
-      }
-    }
-  }
+  XmlTree tree = ReadXmlTree(xml, src);
+  std::string root = FindRoot(&tree, src);
 
   // ---- Values from urdfdom. ----
   std::string messages;
@@ -323,122 +473,8 @@ void UrdfModel::Build(const std::string& xml) {
                      "every revolute and prismatic joint has <limit effort=... velocity=...>.");
   }
   name_ = urdf->getName();
-
-  // A massless "world" root with a single floating joint: float its child instead.
-  {
-    urdf::LinkConstSharedPtr r = urdf->getLink(root);
-    const std::vector<int>& kids = child_joints[root];
-    bool floating_child = kids.size() == 1 && joints[kids[0]].type == "floating";
-    if (!r->inertial && floating_child) {
-      root = joints[kids[0]].child;
-    } else if (root == "world" && !r->inertial) {
-      throw InputError(src + ": the root link is 'world' without a floating joint: fixed-base " +
-                       "robots are not supported (the root floats). Remove the 'world' link " +
-                       "and its joint, or make that joint type=\"floating\".");
-    }
-  }
-
-  // Depth-first pre-order walk, children in document order.
-  links_.clear();
-  std::vector<std::pair<std::string, int>> stack{{root, -1}};
-  while (!stack.empty()) {
-    auto [lname, parent] = stack.back();
-    stack.pop_back();
-    urdf::LinkConstSharedPtr ul = urdf->getLink(lname);
-    UrdfLink link;
-    link.name = lname;
-    link.parent = parent;
-    const std::string where = src + ", link '" + lname + "'";
-    if (parent >= 0) {
-      const XmlJoint& xj = joints[parent_joint_of[lname]];
-      urdf::JointConstSharedPtr uj = urdf->getJoint(xj.name);
-      const std::string jwhere = src + ", joint '" + xj.name + "'";
-      UrdfJoint& j = link.joint;
-      j.name = xj.name;
-      j.parent_to_child = ToIsometry(uj->parent_to_joint_origin_transform);
-      switch (uj->type) {
-        case urdf::Joint::REVOLUTE: j.type = UrdfJointType::kRevolute; break;
-        case urdf::Joint::CONTINUOUS: j.type = UrdfJointType::kContinuous; break;
-        case urdf::Joint::PRISMATIC: j.type = UrdfJointType::kPrismatic; break;
-        case urdf::Joint::FIXED: j.type = UrdfJointType::kFixed; break;
-        default:
-          throw InputError(jwhere + ": joint type '" + xj.type + "' is not supported here. " +
-                           "Supported: revolute, continuous, prismatic, fixed; only the root " +
-                           "link floats (do not use floating or planar joints inside the tree).");
-      }
-      if (j.type != UrdfJointType::kFixed) {
-        Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-        if (!(axis.norm() > 1e-12)) {
-          throw InputError(jwhere + ": the <axis xyz> is zero; give a nonzero direction.");
-        }
-        j.axis = axis.normalized();
-      }
-      if (j.type == UrdfJointType::kContinuous) {
-        j.lower = -kInf;
-        j.upper = kInf;
-        j.effort = (uj->limits && uj->limits->effort > 0) ? uj->limits->effort : kInf;
-        j.velocity = (uj->limits && uj->limits->velocity > 0) ? uj->limits->velocity : kInf;
-      } else if (j.type != UrdfJointType::kFixed) {
-        if (!uj->limits) {
-          throw InputError(jwhere + ": a " + xj.type + " joint needs <limit lower=... " +
-                           "upper=... effort=... velocity=.../>.");
-        }
-        j.lower = uj->limits->lower;
-        j.upper = uj->limits->upper;
-        j.effort = uj->limits->effort;
-        j.velocity = uj->limits->velocity;
-        if (!(j.lower <= j.upper)) {
-          throw InputError(jwhere + ": <limit> lower (" + Fmt(j.lower) + ") is above upper (" +
-                           Fmt(j.upper) + ").");
-        }
-        if (!(j.effort > 0) || !(j.velocity > 0)) {
-          throw InputError(jwhere + ": <limit> effort and velocity must be > 0 (the plant " +
-                           "clamps torques to the effort limit); got effort " + Fmt(j.effort) +
-                           ", velocity " + Fmt(j.velocity) + ".");
-        }
-      }
-    }
-    if (ul->inertial) {
-      link.has_inertial = true;
-      const urdf::Inertial& in = *ul->inertial;
-      if (!(in.mass > 0.0)) {
-        throw InputError(where + ": the mass is " + Fmt(in.mass) + " kg; it must be > 0 (or " +
-                         "remove the <inertial> of a massless link on a fixed joint).");
-      }
-      Eigen::Matrix3d i_local;
-      i_local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      const Eigen::Isometry3d x = ToIsometry(in.origin);
-      link.inertial.mass = in.mass;
-      link.inertial.com = x.translation();
-      link.inertial.inertia = x.linear() * i_local * x.linear().transpose();
-      CheckInertia(where, link.inertial.inertia);
-    } else if (parent < 0 || link.joint.type != UrdfJointType::kFixed) {
-      if (parent >= 0) {
-        throw InputError(where + " has no <inertial>, but it moves on joint '" +
-                         link.joint.name + "': give it <inertial> with <mass> and <inertia> " +
-                         "(only links on fixed joints may be massless).");
-      }
-    }
-    for (const urdf::CollisionSharedPtr& c : ul->collision_array) {
-      if (!c || !c->geometry || c->geometry->type != urdf::Geometry::SPHERE) continue;
-      const auto& sphere = static_cast<const urdf::Sphere&>(*c->geometry);
-      if (!(sphere.radius > 0.0)) {
-        throw InputError(where + ": a collision sphere has radius " + Fmt(sphere.radius) +
-                         "; it must be > 0.");
-      }
-      UrdfSphere s;
-      s.center = ToIsometry(c->origin).translation();
-      s.radius = sphere.radius;
-      link.spheres.push_back(s);
-    }
-    const int index = static_cast<int>(links_.size());
-    if (parent >= 0) links_[parent].children.push_back(index);
-    links_.push_back(std::move(link));
-    const std::vector<int>& kids = child_joints[lname];
-    for (auto k = kids.rbegin(); k != kids.rend(); ++k) {
-      stack.push_back({joints[*k].child, index});  // reversed: first child popped first
-    }
-  }
+  root = FloatingRoot(*urdf, &tree, root, src);
+  links_ = ReadLinks(*urdf, &tree, root, src);
 
   MergeFixedJoints();
   FindFeet();
