@@ -78,14 +78,8 @@ const char* kSimulatorDoc = R"(Steps a diagram at its base step (default 0.5 ms)
 
 Vectors are float64 numpy arrays (copies), structs are dicts of their fields.)";
 
-}  // namespace
-
-void BindFramework(py::module_& m, const BlockRegistry& registry) {
-  auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
-  input_error.attr("__doc__") = "Bad input (a parameter, a port name, a spec, a value): the C++ library's InputError, whose "
-                                "message names what is wrong and how to fix it. A ValueError.";
-  AddFrameworkValues(PortValues::Instance());
-
+// braver.Context: what a Python block sees during calc and update.
+void BindContext(py::module_& m) {
   py::class_<PythonContext>(m, "Context",
                             "What a Python block's calc or update sees: time, inputs and state (valid during the call only).")
       .def_property_readonly("time", &PythonContext::time, "simulation time, s")
@@ -94,7 +88,10 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
       .def("state", &PythonContext::state, py::arg("name"), "a state (name or index) as a float64 array (a copy)")
       .def("set_state", &PythonContext::set_state, py::arg("name"), py::arg("value"),
            "in update only: the state for the next sample (same size as declared)");
+}
 
+// braver.Diagram: a built diagram, its blocks and graph.
+void BindDiagram(py::module_& m) {
   py::class_<Diagram, std::unique_ptr<Diagram>>(m, "Diagram",
                                                 "A built diagram: blocks, connections, one evaluation order. Run it with braver.Simulator.")
       .def_property_readonly("name", &Diagram::name, "the diagram's name")
@@ -126,7 +123,10 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
       .def("__repr__", [](const Diagram& d) {
         return "<braver.Diagram '" + d.name() + "': " + std::to_string(d.schedule().leaves.size()) + " blocks>";
       }, "name and number of leaf blocks");
+}
 
+// braver.DiagramBuilder: blocks of the registry, Python blocks and nested diagrams, wired by name.
+void BindBuilder(py::module_& m, const BlockRegistry& registry) {
   py::class_<DiagramBuilder>(m, "DiagramBuilder", kBuilderDoc)
       .def(py::init<std::string>(), py::arg("name") = "diagram")
       .def("add", [&registry](DiagramBuilder& b, const std::string& kind, const std::string& name, py::kwargs params) {
@@ -158,7 +158,10 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
            py::arg("inner"), py::arg("name"), "makes the inner output 'system.port' the diagram's output `name`")
       .def("set_base_step", &DiagramBuilder::SetBaseStep, py::arg("seconds"), "the simulator's base step (default 0.0005 s)")
       .def("build", &DiagramBuilder::Build, "validates and returns the Diagram; raises braver.InputError listing every problem");
+}
 
+// braver.Simulator: steps a diagram; outputs, inputs and logs as numpy.
+void BindSimulator(py::module_& m) {
   py::class_<PySimulator>(m, "Simulator", kSimulatorDoc)
       .def(py::init<const Diagram&>(), py::arg("diagram"), py::keep_alive<1, 2>())
       .def("initialize", &PySimulator::Initialize, "time 0, every block's initial state, outputs at t = 0")
@@ -178,7 +181,10 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
            "writes the LogSink at `path` as CSV (the same bytes as the command-line program's log.csv)")
       .def_property_readonly("diagram", &PySimulator::diagram, py::return_value_policy::reference_internal,
                              "the diagram it steps");
+}
 
+// braver.blocks, load_spec and load_spec_text: the block registry and YAML specs.
+void BindSpecs(py::module_& m, const BlockRegistry& registry) {
   m.def("blocks", [&registry]() {
           py::dict d;
           for (const auto& [type, entry] : registry.entries()) d[py::str(type)] = entry.first;
@@ -189,6 +195,21 @@ void BindFramework(py::module_& m, const BlockRegistry& registry) {
   m.def("load_spec_text", [&registry](const std::string& text, const std::string& source) {
           return BuildDiagramFromSpecText(text, source, registry);
         }, py::arg("text"), py::arg("source") = "<text>", "builds the diagram of YAML spec text");
+}
+
+}  // namespace
+
+void BindFramework(py::module_& m, const BlockRegistry& registry) {
+  auto& input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  input_error.attr("__doc__") = "Bad input (a parameter, a port name, a spec, a value): the C++ library's InputError, whose "
+                                "message names what is wrong and how to fix it. A ValueError.";
+  AddFrameworkValues(PortValues::Instance());
+
+  BindContext(m);
+  BindDiagram(m);
+  BindBuilder(m, registry);
+  BindSimulator(m);
+  BindSpecs(m, registry);
 }
 
 }  // namespace braver::python
