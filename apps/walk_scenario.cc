@@ -62,90 +62,116 @@ std::string SummaryJson(const WalkOptions& o, const WalkResult& r) {
   return json.substr(0, json.rfind('}') - 1) + fields;
 }
 
-}  // namespace
 
-int WalkScenario(const std::vector<std::string>& args) {
-  CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
-               "whole-body controller, with the IMU, encoders, base state estimator and disturbance observers "
-               "(compensation off unless --compensation on).", "run walk");
+// The flags of `run walk`: WalkOptions fields bound directly, the rest as given (turned into
+// WalkOptions by ApplyWalkFlags).
+struct WalkFlags {
   WalkOptions o;
-  std::string out = "out/walk", urdf, config;
+  std::string out = "out/walk", urdf, config, graph, speed_profile;
   std::vector<std::string> disturbances, loads;
   unsigned long seed = 1;
-  bool plot = false;
-  std::string graph;
+  bool plot = false, validate = false, realtime = false;
+  std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
+  std::string observer_state = "estimated";
+  double gm_cutoff_hz = 10.0;
+  int rt_priority = 0;
+  FaultFlags faults;
+};
+
+// The commanded motion, the disturbances and props, and the outputs.
+void AddMotionOptions(CLI::App& app, WalkFlags* f) {
+  WalkOptions& o = f->o;
   app.add_option("--speed", o.speed, "commanded forward speed, m/s")->capture_default_str()->check(CLI::Range(kMinWalkSpeed, kMaxWalkSpeed));
-  std::string speed_profile;
-  app.add_option("--speed-profile", speed_profile, "commanded forward speed over time, t0:v0,t1:v1,... (s:m/s, linear between, held outside; replaces --speed)");
+  app.add_option("--speed-profile", f->speed_profile, "commanded forward speed over time, t0:v0,t1:v1,... (s:m/s, linear between, held outside; replaces --speed)");
   app.add_option("--lateral-speed", o.lateral_speed, "commanded lateral speed, m/s")->capture_default_str()->check(CLI::Range(-0.5, 0.5));
   app.add_option("--yaw-rate", o.yaw_rate, "commanded yaw rate, rad/s (turning by foot placement and abad: BRAVER has no hip yaw)")
       ->capture_default_str()->check(CLI::Range(-kMaxYawRate, kMaxYawRate));
   app.add_option("--duration", o.duration_s, "simulated time, s")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
-  app.add_option("--out", out, "output folder")->capture_default_str();
-  app.add_option("--disturbance", disturbances, std::string("disturbance, repeatable: ") + DisturbanceSpec::Grammar());
-  app.add_option("--load", loads, std::string("prop, repeatable: ") + LoadGrammar());
+  app.add_option("--out", f->out, "output folder")->capture_default_str();
+  app.add_option("--disturbance", f->disturbances, std::string("disturbance, repeatable: ") + DisturbanceSpec::Grammar());
+  app.add_option("--load", f->loads, std::string("prop, repeatable: ") + LoadGrammar());
   app.add_option("--qp-solver", o.qp_solver, "torque QP backend: dense | ipopt")->capture_default_str()->check(CLI::IsMember({"dense", "ipopt"}));
-  app.add_option("--urdf", urdf, "robot model (default: plants/models/braver.urdf)");
-  app.add_option("--seed", seed, "seed of every random source (sensor noise)")->capture_default_str();
-  app.add_flag("--plot", plot, "also write PNG plots");
-  app.add_option("--graph", graph, "draw the diagram these flags wire (.svg, .png or .dot) and exit without running it");
-  bool validate = false;
-  app.add_flag("--validate", validate, "check every flag and value (and the --config file) and exit 0 without running");
-  std::string estimator = "proposed", maf = "on", compensation = "off", state_source = "truth", observers = "proposed";
-  const ObserverRegistry& registry = Observers();
-  app.add_option("--estimator", estimator, "the observer whose estimate feeds the trunk planner (an observer spec: " + registry.Forms() + ")")
+  app.add_option("--urdf", f->urdf, "robot model (default: plants/models/braver.urdf)");
+  app.add_option("--seed", f->seed, "seed of every random source (sensor noise)")->capture_default_str();
+  app.add_flag("--plot", f->plot, "also write PNG plots");
+  app.add_option("--graph", f->graph, "draw the diagram these flags wire (.svg, .png or .dot) and exit without running it");
+  app.add_flag("--validate", f->validate, "check every flag and value (and the --config file) and exit 0 without running");
+}
+
+// The estimator the trunk planner reads, the observers run side by side, and the state they see.
+void AddObserverOptions(CLI::App& app, const ObserverRegistry& registry, WalkFlags* f) {
+  app.add_option("--estimator", f->estimator, "the observer whose estimate feeds the trunk planner (an observer spec: " + registry.Forms() + ")")
       ->capture_default_str();
-  double gm_cutoff_hz = 10.0;
-  app.add_option("--gm-cutoff", gm_cutoff_hz, "with --estimator gm: its cut-off, Hz (the same as --estimator gm:HZ)")->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--maf", maf, "the moving-average filter (eq. 18) of the proposed estimator: on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
-  app.add_option("--compensation", compensation, "feed the estimate to the trunk planner (eq. 21): on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
-  std::string observer_state = "estimated";
-  app.add_option("--observer-state", observer_state, "the state the disturbance observers' model is evaluated at: estimated (IMU + leg odometry, proprioceptive) | controller (whatever --state gives)")->capture_default_str()->check(CLI::IsMember({"estimated", "controller"}));
-  app.add_option("--state", state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
-  app.add_option("--observers", observers, "observers run side by side and logged, comma-separated specs (" + registry.Forms() +
-                                               "), e.g. proposed,lowlag,gm:100,gm:10,gm:0.1; the observers:\n" + registry.Describe())->capture_default_str();
-  app.add_option("--gyro-noise", o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
-  AddEngineOption(app, &o.plant.engine);
-  FaultFlags faults;
-  AddFaultOptions(app, &faults);
-  app.add_option("--config", config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
-  bool realtime = false;
-  int rt_priority = 0;
-  app.add_flag("--realtime", realtime, "pace the 500 Hz controller tick against the wall clock (latency, jitter and deadline misses in summary.json)");
-  app.add_option("--rt-priority", rt_priority, "with --realtime: SCHED_FIFO priority 1-99 and locked memory when the system permits (0: normal scheduling)")
+  app.add_option("--gm-cutoff", f->gm_cutoff_hz, "with --estimator gm: its cut-off, Hz (the same as --estimator gm:HZ)")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--maf", f->maf, "the moving-average filter (eq. 18) of the proposed estimator: on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--compensation", f->compensation, "feed the estimate to the trunk planner (eq. 21): on | off")->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--observer-state", f->observer_state, "the state the disturbance observers' model is evaluated at: estimated (IMU + leg odometry, proprioceptive) | controller (whatever --state gives)")->capture_default_str()->check(CLI::IsMember({"estimated", "controller"}));
+  app.add_option("--state", f->state_source, "what the controller reads: truth | estimated (IMU + leg odometry)")->capture_default_str()->check(CLI::IsMember({"truth", "estimated"}));
+  app.add_option("--observers", f->observers, "observers run side by side and logged, comma-separated specs (" + registry.Forms() +
+                                                  "), e.g. proposed,lowlag,gm:100,gm:10,gm:0.1; the observers:\n" + registry.Describe())->capture_default_str();
+  app.add_option("--gyro-noise", f->o.imu.gyro_noise_stddev[0], "gyro noise standard deviation, rad/s (all axes; paper eq. 32: 1)")->check(CLI::NonNegativeNumber);
+}
+
+// The engine, the faults, the controller config and real-time pacing.
+void AddRunOptions(CLI::App& app, WalkFlags* f) {
+  AddEngineOption(app, &f->o.plant.engine);
+  AddFaultOptions(app, &f->faults);
+  app.add_option("--config", f->config, "controller configuration YAML over the shipped defaults (diagrams/config/controller.yaml)");
+  app.add_flag("--realtime", f->realtime, "pace the 500 Hz controller tick against the wall clock (latency, jitter and deadline misses in summary.json)");
+  app.add_option("--rt-priority", f->rt_priority, "with --realtime: SCHED_FIFO priority 1-99 and locked memory when the system permits (0: normal scheduling)")
       ->capture_default_str()->check(CLI::Range(0, 99));
-  if (int rc = Parse(app, args); rc >= 0) return rc;
-  if (rt_priority > 0 && !realtime) throw InputError("--rt-priority applies to a paced run: add --realtime");
-  o.disturbances = DisturbanceSpec::ParseAll(disturbances);
-  if (!speed_profile.empty()) o.speed_profile = ParseSpeedProfile(speed_profile, kMinWalkSpeed, kMaxWalkSpeed);
-  for (const auto& l : loads) ApplyLoadSpec(l, &o.plant);
-  if (!urdf.empty()) o.plant.urdf_path = urdf;
-  ApplyFaultFlags(faults, seed, &o);
-  if (!config.empty()) LoadControllerConfig(config, &o.controller);
+}
+
+// The parsed flags into f->o; InputError on a bad combination, spec, file or observer name.
+void ApplyWalkFlags(const ObserverRegistry& registry, WalkFlags* f) {
+  WalkOptions& o = f->o;
+  if (f->rt_priority > 0 && !f->realtime) throw InputError("--rt-priority applies to a paced run: add --realtime");
+  o.disturbances = DisturbanceSpec::ParseAll(f->disturbances);
+  if (!f->speed_profile.empty()) o.speed_profile = ParseSpeedProfile(f->speed_profile, kMinWalkSpeed, kMaxWalkSpeed);
+  for (const auto& l : f->loads) ApplyLoadSpec(l, &o.plant);
+  if (!f->urdf.empty()) o.plant.urdf_path = f->urdf;
+  ApplyFaultFlags(f->faults, f->seed, &o);
+  if (!f->config.empty()) LoadControllerConfig(f->config, &o.controller);
   std::ostringstream gm;  // --estimator gm --gm-cutoff HZ: the older spelling of gm:HZ
-  gm << "gm:" << gm_cutoff_hz;
-  o.estimator = estimator == "gm" ? gm.str() : estimator;
+  gm << "gm:" << f->gm_cutoff_hz;
+  o.estimator = f->estimator == "gm" ? gm.str() : f->estimator;
   registry.Parse(o.estimator);  // InputError on a bad name
-  o.moving_average = maf == "on";
-  o.compensation = compensation == "on";
-  o.estimated_state = state_source == "estimated";
-  o.observers_on_controller_state = observer_state == "controller";
+  o.moving_average = f->maf == "on";
+  o.compensation = f->compensation == "on";
+  o.estimated_state = f->state_source == "estimated";
+  o.observers_on_controller_state = f->observer_state == "controller";
   o.imu.gyro_noise_stddev.setConstant(o.imu.gyro_noise_stddev[0]);
-  o.imu.seed = seed;
-  o.observers = SplitList(observers);
+  o.imu.seed = f->seed;
+  o.observers = SplitList(f->observers);
   for (const auto& obs : o.observers) registry.Parse(obs);  // InputError on a bad name
-  if (validate) return 0;
-  if (!graph.empty()) {
-    CheckWritableFile(graph);
-    const WalkLoop loop = BuildWalkLoop(o);
-    WriteGraph(*loop.diagram, graph);
-    std::cout << "wrote " << graph << " (" << loop.diagram->schedule().leaves.size() << " blocks)\n";
-    return 0;
+}
+
+void DrawWalkGraph(const WalkOptions& o, const std::string& graph) {
+  CheckWritableFile(graph);
+  const WalkLoop loop = BuildWalkLoop(o);
+  WriteGraph(*loop.diagram, graph);
+  std::cout << "wrote " << graph << " (" << loop.diagram->schedule().leaves.size() << " blocks)\n";
+}
+
+// DIR/estimates.png: each logged observer's force x, y and torque x against the truth.
+void PlotEstimates(const std::string& log, const std::string& out, const std::vector<std::string>& observer_names) {
+  std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";
+  for (const auto& n : observer_names) {
+    f += ",f_ext_" + n + "_x";
+    fy += ",f_ext_" + n + "_y";
+    tx += ",tau_ext_" + n + "_x";
   }
+  if (Plot(log, out + "/estimates.png", {f, fy, tx}, "estimates against the truth")) std::cout << "wrote " << out << "/estimates.png\n";
+}
+
+// Runs the walk and writes DIR/log.csv, summary.json, replay.html (and the plots); the exit code.
+int RunAndWrite(const WalkFlags& f) {
+  const WalkOptions& o = f.o;
+  const std::string& out = f.out;
   PrepareOutputFolder(out);
   RealtimeOptions ro;
-  ro.rt_priority = rt_priority;
-  WalkResult r = RunWalk(o, FallLimits{}, realtime ? &ro : nullptr);
+  ro.rt_priority = f.rt_priority;
+  WalkResult r = RunWalk(o, FallLimits{}, f.realtime ? &ro : nullptr);
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
   std::ofstream(out + "/summary.json") << SummaryJson(o, r);
@@ -154,17 +180,32 @@ int WalkScenario(const std::vector<std::string>& args) {
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "")
             << (r.summary.diverged ? " (the simulation diverged: " + r.summary.reason + ")" : "") << "\n";
   if (r.summary.realtime) std::cout << DescribeRealtimeStats(*r.summary.realtime) << std::flush;
-  if (plot) {
+  if (f.plot) {
     WritePlots(log, out);
-    std::string f = "f_ext_true_x", fy = "f_ext_true_y", tx = "tau_ext_true_x";
-    for (const auto& n : r.loop.observer_names) {
-      f += ",f_ext_" + n + "_x";
-      fy += ",f_ext_" + n + "_y";
-      tx += ",tau_ext_" + n + "_x";
-    }
-    if (Plot(log, out + "/estimates.png", {f, fy, tx}, "estimates against the truth")) std::cout << "wrote " << out << "/estimates.png\n";
+    PlotEstimates(log, out, r.loop.observer_names);
   }
   return r.summary.diverged ? 5 : r.summary.fell ? 3 : 0;
+}
+
+}  // namespace
+
+int WalkScenario(const std::vector<std::string>& args) {
+  CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
+               "whole-body controller, with the IMU, encoders, base state estimator and disturbance observers "
+               "(compensation off unless --compensation on).", "run walk");
+  const ObserverRegistry& registry = Observers();
+  WalkFlags f;
+  AddMotionOptions(app, &f);
+  AddObserverOptions(app, registry, &f);
+  AddRunOptions(app, &f);
+  if (int rc = Parse(app, args); rc >= 0) return rc;
+  ApplyWalkFlags(registry, &f);
+  if (f.validate) return 0;
+  if (!f.graph.empty()) {
+    DrawWalkGraph(f.o, f.graph);
+    return 0;
+  }
+  return RunAndWrite(f);
 }
 
 int WalkDemo(const std::vector<std::string>& args) {
