@@ -53,6 +53,44 @@ int Count(const Ctx& c, const YAML::Node& n, const std::string& what, int min) {
   return k;
 }
 
+// cases: {label: "--flag value --flag value", ...}: each case adds its flags (split at spaces).
+void ReadCases(const Ctx& c, const YAML::Node& a, Axis* axis) {
+  Axis& x = *axis;
+  const YAML::Node cs = a["cases"];
+  if (!x.flag.empty() || !x.config.empty()) c.Fail(a, "axis '" + x.name + "': a cases axis gives its own flags; drop flag/config");
+  if (!cs.IsMap() || cs.size() == 0) c.Fail(cs, "axis '" + x.name + "': cases must be a map of label: \"--flag value ...\" (\"\" for none)");
+  std::set<std::string> labels;
+  for (const auto& kv : cs) {
+    const std::string label = Scalar(c, kv.first, "axis '" + x.name + "': a case label");
+    if (!labels.insert(label).second) c.Fail(kv.first, "axis '" + x.name + "': the case '" + label + "' is listed twice");
+    std::istringstream words(Scalar(c, kv.second, "axis '" + x.name + "': case '" + label + "'"));
+    std::vector<std::string> args;
+    for (std::string w; words >> w;) {
+      if (w == "--out" || w == "--validate") c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "': " + w + " is set by the sweep itself");
+      args.push_back(w);
+    }
+    if (!args.empty() && args[0].rfind("--", 0) != 0) c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "' must start with a flag (--...)");
+    x.values.push_back(label);
+    x.case_args.push_back(args);
+  }
+}
+
+// seeds: N (1..N) or {first: F, count: N}.
+void ReadSeeds(const Ctx& c, const YAML::Node& a, Axis* axis) {
+  Axis& x = *axis;
+  const YAML::Node s = a["seeds"];
+  long first = 1;
+  int n = 0;
+  if (s.IsMap()) {
+    if (!s["count"]) c.Fail(s, "axis '" + x.name + "': seeds needs a count, e.g. seeds: {first: 1, count: 8}");
+    n = Count(c, s["count"], "axis '" + x.name + "': seeds.count", 1);
+    if (s["first"]) first = Count(c, s["first"], "axis '" + x.name + "': seeds.first", 0);
+  } else {
+    n = Count(c, s, "axis '" + x.name + "': seeds", 1);
+  }
+  for (int k = 0; k < n; ++k) x.values.push_back(std::to_string(first + k));
+}
+
 Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
   const std::string where = "axes[" + std::to_string(i) + "]";
   if (!a.IsMap()) c.Fail(a, where + " must be a map such as {flag: --speed, values: [0, 0.1]}");
@@ -74,24 +112,7 @@ Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
   const int kinds = (a["values"] ? 1 : 0) + (a["from"] || a["to"] || a["count"] ? 1 : 0) + (a["seeds"] ? 1 : 0) + (a["cases"] ? 1 : 0);
   if (kinds != 1) c.Fail(a, "axis '" + x.name + "' needs exactly one of: values: [...], from/to/count, seeds, cases");
   if (a["cases"]) {
-    // cases: {label: "--flag value --flag value", ...}: each case adds its flags (split at spaces).
-    const YAML::Node cs = a["cases"];
-    if (!x.flag.empty() || !x.config.empty()) c.Fail(a, "axis '" + x.name + "': a cases axis gives its own flags; drop flag/config");
-    if (!cs.IsMap() || cs.size() == 0) c.Fail(cs, "axis '" + x.name + "': cases must be a map of label: \"--flag value ...\" (\"\" for none)");
-    std::set<std::string> labels;
-    for (const auto& kv : cs) {
-      const std::string label = Scalar(c, kv.first, "axis '" + x.name + "': a case label");
-      if (!labels.insert(label).second) c.Fail(kv.first, "axis '" + x.name + "': the case '" + label + "' is listed twice");
-      std::istringstream words(Scalar(c, kv.second, "axis '" + x.name + "': case '" + label + "'"));
-      std::vector<std::string> args;
-      for (std::string w; words >> w;) {
-        if (w == "--out" || w == "--validate") c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "': " + w + " is set by the sweep itself");
-        args.push_back(w);
-      }
-      if (!args.empty() && args[0].rfind("--", 0) != 0) c.Fail(kv.second, "axis '" + x.name + "': case '" + label + "' must start with a flag (--...)");
-      x.values.push_back(label);
-      x.case_args.push_back(args);
-    }
+    ReadCases(c, a, &x);
   } else if (a["values"]) {
     if (!a["values"].IsSequence() || a["values"].size() == 0) c.Fail(a["values"], "axis '" + x.name + "': values must be a non-empty list");
     for (const auto& v : a["values"]) {
@@ -104,17 +125,7 @@ Axis ReadAxis(const Ctx& c, const YAML::Node& a, int i) {
       }
     }
   } else if (a["seeds"]) {
-    const YAML::Node s = a["seeds"];
-    long first = 1;
-    int n = 0;
-    if (s.IsMap()) {
-      if (!s["count"]) c.Fail(s, "axis '" + x.name + "': seeds needs a count, e.g. seeds: {first: 1, count: 8}");
-      n = Count(c, s["count"], "axis '" + x.name + "': seeds.count", 1);
-      if (s["first"]) first = Count(c, s["first"], "axis '" + x.name + "': seeds.first", 0);
-    } else {
-      n = Count(c, s, "axis '" + x.name + "': seeds", 1);
-    }
-    for (int k = 0; k < n; ++k) x.values.push_back(std::to_string(first + k));
+    ReadSeeds(c, a, &x);
   } else {
     if (!a["from"] || !a["to"] || !a["count"]) c.Fail(a, "axis '" + x.name + "': a range needs from, to and count");
     const double from = Number(c, a["from"], "axis '" + x.name + "': from"), to = Number(c, a["to"], "axis '" + x.name + "': to");
