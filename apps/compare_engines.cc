@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "apps/log_csv.h"
+#include "apps/log_table.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/walk_scenario.h"
@@ -44,7 +44,7 @@ std::string Fmt(double v) {
 }
 
 // RMSE of column `est` against `truth` over the rows with t >= t0.
-double Rmse(const LogCsv& log, const std::string& est, const std::string& truth, double t0) {
+double Rmse(const LogTable& log, const std::string& est, const std::string& truth, double t0) {
   const auto& t = log.Column("t");
   const auto& a = log.Column(est);
   const auto& b = log.Column(truth);
@@ -59,7 +59,7 @@ double Rmse(const LogCsv& log, const std::string& est, const std::string& truth,
 }
 
 // Observer log names present in the log (f_ext_<name>_x columns other than the truth).
-std::vector<std::string> Observers(const LogCsv& log) {
+std::vector<std::string> Observers(const LogTable& log) {
   std::vector<std::string> names;
   for (const std::string& c : log.names()) {
     if (c.rfind("f_ext_", 0) != 0 || c.size() < 9 || c.substr(c.size() - 2) != "_x") continue;
@@ -109,7 +109,7 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
   }
 
   std::map<std::string, std::string> summary[2];
-  const LogCsv logs[2] = {LogCsv(out + "/simbody/log.csv"), LogCsv(out + "/mujoco/log.csv")};
+  const LogTable logs[2] = {LogTable::Read(out + "/simbody/log.csv"), LogTable::Read(out + "/mujoco/log.csv")};
   for (int i = 0; i < 2; ++i) summary[i] = ReadSummary(out + "/" + kEngines[i] + "/summary.json");
   std::ostringstream md;
   md << "Same walk on both engines: `braver run walk";
@@ -152,7 +152,7 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
   for (size_t k = 0; k < rows; ++k) {
     csv << logs[0].Column("t")[k];
     for (const char* c : {"pitch", "base_z"}) csv << "," << logs[0].Column(c)[k] << "," << logs[1].Column(c)[k];
-    for (const LogCsv& l : logs) csv << "," << l.Column("grf_left_z")[k] + l.Column("grf_right_z")[k];
+    for (const LogTable& l : logs) csv << "," << l.Column("grf_left_z")[k] + l.Column("grf_right_z")[k];
     csv << "\n";
   }
   csv.close();

@@ -33,6 +33,7 @@ LogTable LogTable::Read(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read the log '" + path + "': the file does not exist or is not readable");
   LogTable t;
+  t.path_ = path;
   std::string line;
   if (!std::getline(in, line) || Trim(line).empty())
     throw InputError("the log '" + path + "' is empty: expected a header row 't [s],...' (written by braver run)");
@@ -74,6 +75,12 @@ int LogTable::Find(const std::string& name) const {
   for (std::size_t i = 0; i < names_.size(); ++i)
     if (names_[i] == name) return static_cast<int>(i);
   return -1;
+}
+
+const std::vector<double>& LogTable::Column(const std::string& name) const {
+  const int i = Find(name);
+  if (i < 0) throw InputError("the log '" + path_ + "' has no column '" + name + "'");
+  return columns_[static_cast<std::size_t>(i)];
 }
 
 }  // namespace braver

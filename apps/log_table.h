@@ -3,6 +3,7 @@
 // cells are `name [unit]` or `name`, then one row of numbers per sample; columns in file order.
 // Read throws InputError naming the file and line for a missing file, an empty file, a row
 // with the wrong number of cells or a cell that is not a number ("nan" and "inf" are numbers).
+// Columns are found by name without the unit: Find gives the index, Column the values.
 #include <string>
 #include <vector>
 
@@ -19,8 +20,12 @@ class LogTable {
   std::size_t rows() const { return columns_.empty() ? 0 : columns_[0].size(); }
   // The index of column `name`, or -1.
   int Find(const std::string& name) const;
+  bool Has(const std::string& name) const { return Find(name) >= 0; }
+  // The column `name` (InputError naming the file and the column when absent).
+  const std::vector<double>& Column(const std::string& name) const;
 
  private:
+  std::string path_;
   std::vector<std::string> names_, units_;
   std::vector<std::vector<double>> columns_;
 };

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "apps/log_csv.h"
+#include "apps/log_table.h"
 #include "tests/apps/run_braver.h"
 
 namespace braver {
@@ -38,8 +38,8 @@ TEST(CompareEngines, RunsTheSameWalkOnBothEnginesSideBySide) {
   EXPECT_THAT(table, ::testing::HasSubstr("| proposed | f_y |"));
   EXPECT_THAT(table, ::testing::HasSubstr("| gm10 | tau_x |"));
   // The comparison log holds both runs: the same start, then each engine's own motion.
-  const LogCsv cmp(dir + "/compare.csv");
-  const LogCsv s(dir + "/simbody/log.csv"), m(dir + "/mujoco/log.csv");
+  const LogTable cmp = LogTable::Read(dir + "/compare.csv");
+  const LogTable s = LogTable::Read(dir + "/simbody/log.csv"), m = LogTable::Read(dir + "/mujoco/log.csv");
   ASSERT_EQ(cmp.rows(), s.rows());
   EXPECT_EQ(cmp.Column("pitch_simbody"), s.Column("pitch"));
   EXPECT_EQ(cmp.Column("base_z_mujoco"), m.Column("base_z"));

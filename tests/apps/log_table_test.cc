@@ -1,4 +1,4 @@
-// LogTable against hand-written CSV text.
+// LogTable against hand-written CSV text: names and units, columns by name, named errors.
 #include "apps/log_table.h"
 
 #include <gmock/gmock.h>
@@ -30,6 +30,22 @@ TEST(LogTable, ReadsNamesUnitsAndColumns) {
   EXPECT_TRUE(std::isinf(t.columns()[3][1]));
   EXPECT_EQ(t.Find("contact_left"), 2);
   EXPECT_EQ(t.Find("nope"), -1);
+}
+
+TEST(LogTable, ColumnsByNameWithoutUnits) {
+  const std::string path = Write("by_name", "t [s],base_z [m],contact_left\n0,0.38,1\n0.002,0.379,0\n");
+  const LogTable t = LogTable::Read(path);
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_TRUE(t.Has("base_z"));
+  EXPECT_FALSE(t.Has("base_z [m]"));
+  EXPECT_EQ(t.Column("t"), (std::vector<double>{0.0, 0.002}));
+  EXPECT_EQ(t.Column("contact_left"), (std::vector<double>{1.0, 0.0}));
+  try {
+    t.Column("pitch");
+    FAIL() << "no error for a missing column";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("the log '" + path + "' has no column 'pitch'"));
+  }
 }
 
 TEST(LogTable, BadFilesAreErrorsNamingFileAndLine) {
