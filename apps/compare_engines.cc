@@ -1,7 +1,6 @@
 #include "apps/compare_engines.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/walk_scenario.h"
+#include "diagrams/estimate_error.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -41,21 +41,6 @@ std::string Fmt(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);
   return buf;
-}
-
-// RMSE of column `est` against `truth` over the rows with t >= t0.
-double Rmse(const LogTable& log, const std::string& est, const std::string& truth, double t0) {
-  const auto& t = log.Column("t");
-  const auto& a = log.Column(est);
-  const auto& b = log.Column(truth);
-  double sum = 0.0;
-  long n = 0;
-  for (size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < t0) continue;
-    sum += (a[k] - b[k]) * (a[k] - b[k]);
-    ++n;
-  }
-  return n > 0 ? std::sqrt(sum / n) : 0.0;
 }
 
 // Observer log names present in the log (f_ext_<name>_x columns other than the truth).
@@ -136,8 +121,10 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
         const std::string est = std::string(kind) + "_ext_" + name + "_" + axis;
         const std::string truth = std::string(kind) + "_ext_true_" + axis;
         if (!logs[1].Has(est)) continue;
-        md << "| " << name << " | " << kind << "_" << axis << " | " << Fmt(Rmse(logs[0], est, truth, 2.0)) << " | "
-           << Fmt(Rmse(logs[1], est, truth, 2.0)) << " |\n";
+        // RMSE of the estimate against the truth over the rows with t >= 2 s.
+        const auto rmse = [&](const LogTable& l) { return Rmse(l.Column("t"), l.Column(est), l.Column(truth), 2.0); };
+        md << "| " << name << " | " << kind << "_" << axis << " | " << Fmt(rmse(logs[0])) << " | " << Fmt(rmse(logs[1]))
+           << " |\n";
       }
     }
   }

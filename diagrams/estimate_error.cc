@@ -6,7 +6,6 @@
 #include <vector>
 
 namespace braver {
-namespace {
 
 double Rmse(const std::vector<double>& t, const std::vector<double>& a, const std::vector<double>& b, double t0) {
   double sum = 0.0;
@@ -18,8 +17,6 @@ double Rmse(const std::vector<double>& t, const std::vector<double>& a, const st
   }
   return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
 }
-
-}  // namespace
 
 double LogRmse(const LogSink& log, const Context& ctx, const std::string& estimate, const std::string& reference,
                double t0) {
