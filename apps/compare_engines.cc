@@ -1,17 +1,17 @@
 #include "apps/compare_engines.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
-#include "apps/log_csv.h"
+#include "apps/log_table.h"
 #include "apps/output_folder.h"
 #include "apps/plot.h"
 #include "apps/walk_scenario.h"
+#include "diagrams/estimate_error.h"
 #include "systems/framework/input_error.h"
 
 namespace braver {
@@ -43,23 +43,8 @@ std::string Fmt(double v) {
   return buf;
 }
 
-// RMSE of column `est` against `truth` over the rows with t >= t0.
-double Rmse(const LogCsv& log, const std::string& est, const std::string& truth, double t0) {
-  const auto& t = log.Column("t");
-  const auto& a = log.Column(est);
-  const auto& b = log.Column(truth);
-  double sum = 0.0;
-  long n = 0;
-  for (size_t k = 0; k < t.size(); ++k) {
-    if (t[k] < t0) continue;
-    sum += (a[k] - b[k]) * (a[k] - b[k]);
-    ++n;
-  }
-  return n > 0 ? std::sqrt(sum / n) : 0.0;
-}
-
 // Observer log names present in the log (f_ext_<name>_x columns other than the truth).
-std::vector<std::string> Observers(const LogCsv& log) {
+std::vector<std::string> Observers(const LogTable& log) {
   std::vector<std::string> names;
   for (const std::string& c : log.names()) {
     if (c.rfind("f_ext_", 0) != 0 || c.size() < 9 || c.substr(c.size() - 2) != "_x") continue;
@@ -109,7 +94,7 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
   }
 
   std::map<std::string, std::string> summary[2];
-  const LogCsv logs[2] = {LogCsv(out + "/simbody/log.csv"), LogCsv(out + "/mujoco/log.csv")};
+  const LogTable logs[2] = {LogTable::Read(out + "/simbody/log.csv"), LogTable::Read(out + "/mujoco/log.csv")};
   for (int i = 0; i < 2; ++i) summary[i] = ReadSummary(out + "/" + kEngines[i] + "/summary.json");
   std::ostringstream md;
   md << "Same walk on both engines: `braver run walk";
@@ -136,8 +121,10 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
         const std::string est = std::string(kind) + "_ext_" + name + "_" + axis;
         const std::string truth = std::string(kind) + "_ext_true_" + axis;
         if (!logs[1].Has(est)) continue;
-        md << "| " << name << " | " << kind << "_" << axis << " | " << Fmt(Rmse(logs[0], est, truth, 2.0)) << " | "
-           << Fmt(Rmse(logs[1], est, truth, 2.0)) << " |\n";
+        // RMSE of the estimate against the truth over the rows with t >= 2 s.
+        const auto rmse = [&](const LogTable& l) { return Rmse(l.Column("t"), l.Column(est), l.Column(truth), 2.0); };
+        md << "| " << name << " | " << kind << "_" << axis << " | " << Fmt(rmse(logs[0])) << " | " << Fmt(rmse(logs[1]))
+           << " |\n";
       }
     }
   }
@@ -152,7 +139,7 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
   for (size_t k = 0; k < rows; ++k) {
     csv << logs[0].Column("t")[k];
     for (const char* c : {"pitch", "base_z"}) csv << "," << logs[0].Column(c)[k] << "," << logs[1].Column(c)[k];
-    for (const LogCsv& l : logs) csv << "," << l.Column("grf_left_z")[k] + l.Column("grf_right_z")[k];
+    for (const LogTable& l : logs) csv << "," << l.Column("grf_left_z")[k] + l.Column("grf_right_z")[k];
     csv << "\n";
   }
   csv.close();
