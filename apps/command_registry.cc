@@ -5,6 +5,7 @@
 
 #include "apps/builtin_commands.h"
 #include "systems/framework/input_error.h"
+#include "systems/framework/named_registry.h"
 
 namespace braver {
 namespace {
@@ -92,13 +93,6 @@ int CommandRegistry::Call(const std::vector<std::string>& args) const {
   throw InputError("unknown " + e->child_kind + " '" + rest[0] + "'; valid " + e->child_kind + "s: " + ChildNames(e->path));
 }
 
-CommandRegistry& Commands() {
-  static CommandRegistry* registry = [] {
-    auto* r = new CommandRegistry;  // never destroyed: usable during static destruction
-    RegisterBuiltinCommands(*r);
-    return r;
-  }();
-  return *registry;
-}
+CommandRegistry& Commands() { return ProcessRegistry<CommandRegistry>(RegisterBuiltinCommands); }
 
 }  // namespace braver

@@ -69,13 +69,6 @@ std::vector<std::string> ExperimentRegistry::Figures(const std::vector<std::stri
   return v;
 }
 
-ExperimentRegistry& Experiments() {
-  static ExperimentRegistry* registry = [] {
-    auto* r = new ExperimentRegistry;  // never destroyed: usable during static destruction
-    RegisterPaperExperiments(*r);
-    return r;
-  }();
-  return *registry;
-}
+ExperimentRegistry& Experiments() { return ProcessRegistry<ExperimentRegistry>(RegisterPaperExperiments); }
 
 }  // namespace braver

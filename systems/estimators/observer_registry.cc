@@ -119,13 +119,6 @@ std::string ObserverRegistry::Describe() const {
   return s;
 }
 
-ObserverRegistry& Observers() {
-  static ObserverRegistry* registry = [] {
-    auto* r = new ObserverRegistry;  // never destroyed: usable during static destruction
-    RegisterBuiltinObservers(*r);
-    return r;
-  }();
-  return *registry;
-}
+ObserverRegistry& Observers() { return ProcessRegistry<ObserverRegistry>(RegisterBuiltinObservers); }
 
 }  // namespace braver

@@ -14,6 +14,19 @@
 
 namespace braver {
 
+// The process's one registry of type R, made and filled by `fill` on first use and never
+// destroyed (usable during static destruction): what Observers(), Experiments() and Commands()
+// return. A program adds its own entries to it before it uses them.
+template <class R, class Fill>
+R& ProcessRegistry(Fill fill) {
+  static R* registry = [&fill] {
+    auto* r = new R;
+    fill(*r);
+    return r;
+  }();
+  return *registry;
+}
+
 template <class Entry>
 class NamedRegistry {
  public:

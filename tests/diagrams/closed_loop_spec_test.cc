@@ -10,21 +10,11 @@
 #include "systems/framework/diagram_spec.h"
 #include "systems/framework/graphviz.h"
 #include "systems/framework/simulator.h"
+#include "tests/diagrams/spec_run.h"
 #include "systems/framework/data_path.h"
 
 namespace braver {
 namespace {
-
-std::string Csv(const Diagram& d, const LogSink& log, double t, const std::string& name) {
-  Simulator sim(d);
-  sim.AdvanceTo(t);
-  const std::string path = ::testing::TempDir() + "/" + name;
-  log.WriteCsv(sim.context().Of(log), path);
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 TEST(ClosedLoopSpec, SameGraphAndSameRunAsTheCppWiring) {
   WalkOptions o;  // defaults: 0.05 m/s, no disturbance, 30 s log
@@ -33,8 +23,8 @@ TEST(ClosedLoopSpec, SameGraphAndSameRunAsTheCppWiring) {
   auto spec = BuildDiagramFromSpecFile(DataPath("diagrams/specs/closed_loop.yaml"), MakeBlockLibrary());
   EXPECT_EQ(ToDot(*spec), ToDot(*code.diagram));
   const auto& spec_log = static_cast<const LogSink&>(*spec->FindChild("log"));
-  const std::string a = Csv(*code.diagram, *code.log, 3.0, "cl_code.csv");
-  const std::string b = Csv(*spec, spec_log, 3.0, "cl_spec.csv");
+  const std::string a = test::SimulatedCsv(*code.diagram, *code.log, 3.0, "cl_code.csv");
+  const std::string b = test::SimulatedCsv(*spec, spec_log, 3.0, "cl_spec.csv");
   EXPECT_GT(a.size(), 100000u);
   EXPECT_EQ(a, b);
 }

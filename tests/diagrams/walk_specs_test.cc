@@ -12,21 +12,11 @@
 #include "systems/framework/data_path.h"
 #include "systems/framework/diagram_spec.h"
 #include "systems/framework/simulator.h"
+#include "tests/diagrams/spec_run.h"
 #include "tests/test_time.h"
 
 namespace braver {
 namespace {
-
-std::string Csv(const Diagram& d, const LogSink& log, double t, const std::string& name) {
-  Simulator sim(d);
-  sim.AdvanceTo(t);
-  const std::string path = ::testing::TempDir() + "/" + name;
-  log.WriteCsv(sim.context().Of(log), path);
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 struct Wiring {
   const char* spec;
@@ -44,8 +34,8 @@ TEST_P(WalkSpecs, SameLogAsTheRunWalkFlags) {
   ASSERT_EQ(spec_log.columns(), code.log->columns());
   // 2 s: the start-up (double support, the first steps) and every estimator past its start.
   const double t = test::TestDuration(2.0, 1.0);
-  const std::string a = Csv(*code.diagram, *code.log, t, std::string("code_") + GetParam().spec + ".csv");
-  const std::string b = Csv(*spec, spec_log, t, std::string("spec_") + GetParam().spec + ".csv");
+  const std::string a = test::SimulatedCsv(*code.diagram, *code.log, t, std::string("code_") + GetParam().spec + ".csv");
+  const std::string b = test::SimulatedCsv(*spec, spec_log, t, std::string("spec_") + GetParam().spec + ".csv");
   EXPECT_GT(a.size(), 50000u);
   EXPECT_EQ(a, b);
 }
