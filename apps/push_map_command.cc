@@ -12,9 +12,9 @@
 #include "apps/output_folder.h"
 #include "apps/sweep_command.h"
 #include "diagrams/controller_config_file.h"
+#include "sweeps/child_process.h"
 #include "sweeps/flat_json.h"
 #include "sweeps/manifest.h"
-#include "sweeps/parallel_backend.h"
 #include "systems/framework/data_path.h"
 #include "systems/framework/input_error.h"
 
@@ -180,9 +180,9 @@ std::string WriteEnvelope(const PushMapFlags& f, Envelope& env) {
 }
 
 void DrawPushMap(const std::string& out) {
-  const std::string cmd = "/usr/bin/python3 " + ParallelBackend::Quote(DataPath("scripts/plot_push_map.py")) + " " + ParallelBackend::Quote(out);
-  if (std::system(cmd.c_str()) == 0) std::cout << "wrote " << out << "/envelope.png and heatmap_*.png\n";
-  else std::cerr << "braver sweep push-map: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
+  const ChildProcess::Captured drawn = ChildProcess::Capture({"/usr/bin/python3", DataPath("scripts/plot_push_map.py"), out});
+  if (drawn.exit_status == 0) std::cout << "wrote " << out << "/envelope.png and heatmap_*.png\n";
+  else std::cerr << drawn.output << "braver sweep push-map: could not draw the plots (needs /usr/bin/python3 with matplotlib: ./scripts/setup)\n";
 }
 
 }  // namespace
