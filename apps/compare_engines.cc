@@ -20,9 +20,8 @@ namespace {
 const char* const kEngines[] = {"simbody", "mujoco"};
 
 // The flat summary.json of a walk: "key": value per line.
-std::map<std::string, std::string> ReadSummary(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read '" + path + "'");
+std::map<std::string, std::string> ReadSummary(const std::string& json) {
+  std::istringstream in(json);
   std::map<std::string, std::string> out;
   std::string line;
   while (std::getline(in, line)) {
@@ -83,19 +82,23 @@ int CompareEnginesScenario(const std::vector<std::string>& args) {
     walk_args.push_back(a);
   }
   PrepareOutputFolder(out);
+  // Both runs in this process, their logs kept in memory (each also writes its folder).
   int status = 0;
-  for (const char* e : kEngines) {
+  WalkRun runs[2];
+  for (int i = 0; i < 2; ++i) {
     std::vector<std::string> a = walk_args;
-    a.insert(a.end(), {"--engine", e, "--out", out + "/" + e});
-    std::cout << "--- " << e << "\n";
-    const int rc = WalkScenario(a);
+    a.insert(a.end(), {"--engine", kEngines[i], "--out", out + "/" + kEngines[i]});
+    std::cout << "--- " << kEngines[i] << "\n";
+    const int rc = WalkScenarioRun(a, &runs[i]);
     if (rc != 0 && rc != 3) return rc;
     status = std::max(status, rc);
   }
+  if (!runs[0].result.loop.log || !runs[1].result.loop.log) return status;  // --validate: nothing ran
 
   std::map<std::string, std::string> summary[2];
-  const LogTable logs[2] = {LogTable::Read(out + "/simbody/log.csv"), LogTable::Read(out + "/mujoco/log.csv")};
-  for (int i = 0; i < 2; ++i) summary[i] = ReadSummary(out + "/" + kEngines[i] + "/summary.json");
+  const LogTable logs[2] = {LogTable::FromLog(*runs[0].result.loop.log, runs[0].result.log_context(), "the simbody run's log"),
+                            LogTable::FromLog(*runs[1].result.loop.log, runs[1].result.log_context(), "the mujoco run's log")};
+  for (int i = 0; i < 2; ++i) summary[i] = ReadSummary(runs[i].summary_json);
   std::ostringstream md;
   md << "Same walk on both engines: `braver run walk";
   for (const auto& a : walk_args) md << " " << a;

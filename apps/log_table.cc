@@ -29,6 +29,15 @@ std::string Trim(const std::string& s) {
 
 }  // namespace
 
+LogTable LogTable::FromLog(const LogSink& log, const Context& context, const std::string& name) {
+  LogTable t;
+  t.path_ = name;
+  t.names_ = log.columns();
+  t.units_ = log.units();
+  for (std::size_t c = 0; c < t.names_.size(); ++c) t.columns_.push_back(log.Series(context, t.names_[c]));
+  return t;
+}
+
 LogTable LogTable::Read(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read the log '" + path + "': the file does not exist or is not readable");

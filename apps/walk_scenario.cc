@@ -202,7 +202,7 @@ void PlotEstimates(const std::string& log, const std::string& out, const std::ve
 
 // Runs the walk (the loop of --spec when `spec_loop` has one) and writes DIR/log.csv,
 // summary.json, replay.html (and the plots); the exit code.
-int RunAndWrite(const WalkFlags& f, WalkLoop spec_loop) {
+int RunAndWrite(const WalkFlags& f, WalkLoop spec_loop, WalkRun* run) {
   const WalkOptions& o = f.o;
   const std::string& out = f.out;
   PrepareOutputFolder(out);
@@ -212,7 +212,8 @@ int RunAndWrite(const WalkFlags& f, WalkLoop spec_loop) {
                                     : RunWalkLoop(std::move(spec_loop), o, FallLimits{}, f.realtime ? &ro : nullptr);
   const std::string log = out + "/log.csv";
   r.loop.log->WriteCsv(r.log_context(), log);
-  std::ofstream(out + "/summary.json") << SummaryJson(o, r);
+  const std::string summary = SummaryJson(o, r);
+  std::ofstream(out + "/summary.json") << summary;
   std::cout << "replay: " << ReplayPage::WriteForRun(out, o.plant.urdf_path) << " (open it in a browser)\n";
   std::cout << "wrote " << log << " and " << out << "/summary.json"
             << (r.summary.fell ? " (the robot fell: " + r.summary.reason + ")" : "")
@@ -222,12 +223,16 @@ int RunAndWrite(const WalkFlags& f, WalkLoop spec_loop) {
     WritePlots(log, out);
     PlotEstimates(log, out, r.loop.observer_names);
   }
-  return r.summary.diverged ? 5 : r.summary.fell ? 3 : 0;
+  const int status = r.summary.diverged ? 5 : r.summary.fell ? 3 : 0;
+  if (run) *run = {std::move(r), summary};
+  return status;
 }
 
 }  // namespace
 
-int WalkScenario(const std::vector<std::string>& args) {
+int WalkScenario(const std::vector<std::string>& args) { return WalkScenarioRun(args, nullptr); }
+
+int WalkScenarioRun(const std::vector<std::string>& args, WalkRun* run) {
   CLI::App app("The closed loop of the paper's Fig. 2: BRAVER walking at a commanded speed under the "
                "whole-body controller, with the IMU, encoders, base state estimator and disturbance observers "
                "(compensation off unless --compensation on).", "run walk");
@@ -244,7 +249,7 @@ int WalkScenario(const std::vector<std::string>& args) {
     DrawWalkGraph(f.o, f.graph, std::move(spec_loop));
     return 0;
   }
-  return RunAndWrite(f, std::move(spec_loop));
+  return RunAndWrite(f, std::move(spec_loop), run);
 }
 
 int WalkDemo(const std::vector<std::string>& args) {
