@@ -8,7 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "systems/framework/diagram_builder.h"
 #include "systems/framework/input_error.h"
+#include "systems/framework/log_sink.h"
+#include "systems/framework/simulator.h"
+#include "systems/primitives/sine_source.h"
 
 namespace braver {
 namespace {
@@ -61,6 +65,35 @@ TEST(LogTable, BadFilesAreErrorsNamingFileAndLine) {
   EXPECT_THAT(message(Write("empty", "")), testing::HasSubstr("is empty"));
   EXPECT_THAT(message(Write("short", "t [s],x\n0,1\n0.1\n")), testing::HasSubstr("line 3: 1 cells for 2 header columns"));
   EXPECT_THAT(message(Write("text", "t [s],x\n0,1x\n")), testing::HasSubstr("line 2, column 'x': '1x' is not a number"));
+}
+
+}  // namespace
+}  // namespace braver
+
+namespace braver {
+namespace {
+
+// A log in memory is the same table as its CSV read back: names, units and every value bit for
+// bit (WriteCsv writes the shortest text that reads back exactly), including values such as
+// 0.1 and 1/3 that have no short decimal form.
+TEST(LogTable, FromLogEqualsTheCsvReadBack) {
+  DiagramBuilder b("d");
+  auto& src = b.Add<SineSource<2>>("sine", Eigen::Vector2d(1.0 / 3.0, 0.1), Eigen::Vector2d(0.7, 1.3), Eigen::Vector2d::Zero(),
+                                    Eigen::Vector2d(0.1, 0.0), 0.002);
+  auto& log = b.Add<LogSink>("log", 0.002, 1.0);
+  b.Connect(src.y(), log.AddChannel<Eigen::Vector2d>("s", {"a", "b"}, {"N", ""}));
+  auto d = b.Build();
+  Simulator sim(*d);
+  sim.AdvanceTo(0.5);
+  const std::string path = testing::TempDir() + "/log_table_from_log.csv";
+  log.WriteCsv(sim.context().Of(log), path);
+  const LogTable read = LogTable::Read(path), memory = LogTable::FromLog(log, sim.context().Of(log), "the test's log");
+  EXPECT_EQ(memory.names(), read.names());
+  EXPECT_EQ(memory.units(), read.units());
+  ASSERT_EQ(memory.rows(), read.rows());
+  EXPECT_GT(memory.rows(), 200u);
+  EXPECT_EQ(memory.columns(), read.columns());  // exact equality of every double
+  EXPECT_THROW(memory.Column("nosuch"), InputError);
 }
 
 }  // namespace
