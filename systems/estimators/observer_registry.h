@@ -3,7 +3,7 @@
 // (`run walk --observers/--estimator`, `run observers`, sweeps, Python's `walk(...)`, the spec
 // block types of `braver blocks`, the report's lists). Adding an estimator is one entry:
 //
-//   Observers().Register({.name = "toy", .summary = "...", .params = {...}, .reads_imu = false,
+//   Observers().Add({.name = "toy", .summary = "...", .params = {...}, .reads_imu = false,
 //                         .build = [](const ObserverSetup& s, const std::vector<double>& v,
 //                                     const std::string& name) { return MyDiagram(...); }});
 //
