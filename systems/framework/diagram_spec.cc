@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "systems/framework/diagram_builder.h"
 #include "systems/framework/input_error.h"
@@ -121,15 +122,27 @@ std::unique_ptr<Diagram> BuildFromRoot(const YAML::Node& root, const std::string
   }
 }
 
+// The name errors give a spec: with `extends`, its line numbers may be those of a spec it extends.
+std::string SourceName(const std::string& source, const std::vector<std::string>& extended) {
+  if (extended.empty()) return source;
+  std::string s = source + " (extends ";
+  for (std::size_t i = 0; i < extended.size(); ++i) s += (i ? ", " : "") + extended[i];
+  return s + ")";
+}
+
 }  // namespace
 
 std::unique_ptr<Diagram> BuildDiagramFromSpecText(const std::string& text, const std::string& source,
                                                   const BlockRegistry& registry) {
-  return BuildFromRoot(ResolveSpecText(text, source, "."), source, registry);
+  std::vector<std::string> extended;
+  const YAML::Node root = ResolveSpecText(text, source, ".", &extended);
+  return BuildFromRoot(root, SourceName(source, extended), registry);
 }
 
 std::unique_ptr<Diagram> BuildDiagramFromSpecFile(const std::string& path, const BlockRegistry& registry) {
-  return BuildFromRoot(ResolveSpecFile(path), path, registry);
+  std::vector<std::string> extended;
+  const YAML::Node root = ResolveSpecFile(path, &extended);
+  return BuildFromRoot(root, SourceName(path, extended), registry);
 }
 
 }  // namespace braver

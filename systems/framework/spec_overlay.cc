@@ -117,9 +117,11 @@ void Append(YAML::Node base, const char* key, const YAML::Node& items, const std
   base[key] = out;
 }
 
-YAML::Node Resolve(const std::string& text, const std::string& source, const std::string& base_dir, int depth);
+YAML::Node Resolve(const std::string& text, const std::string& source, const std::string& base_dir, int depth,
+                   std::vector<std::string>* extended);
 
-YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std::string& base_dir, int depth) {
+YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std::string& base_dir, int depth,
+                 std::vector<std::string>* extended) {
   const std::string file = (std::filesystem::path(base_dir) / overlay["extends"].Scalar()).lexically_normal().string();
   std::error_code ec;
   std::ifstream f;
@@ -127,7 +129,8 @@ YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std
   if (!f.is_open() || !f) throw InputError(At(source, overlay["extends"]) + ": cannot read the spec it extends, '" + file + "' (a spec file)");
   std::stringstream text;
   text << f.rdbuf();
-  YAML::Node base = Resolve(text.str(), file, std::filesystem::path(file).parent_path().string(), depth + 1);
+  if (extended) extended->push_back(file);
+  YAML::Node base = Resolve(text.str(), file, std::filesystem::path(file).parent_path().string(), depth + 1, extended);
   static const std::set<std::string> kKeys = {"extends", "name", "description", "set", "remove_systems", "add_systems",
                                               "remove_connections", "add_connections", "add_channels"};
   for (auto it = overlay.begin(); it != overlay.end(); ++it) {
@@ -159,7 +162,8 @@ YAML::Node Apply(const YAML::Node& overlay, const std::string& source, const std
   return base;
 }
 
-YAML::Node Resolve(const std::string& text, const std::string& source, const std::string& base_dir, int depth) {
+YAML::Node Resolve(const std::string& text, const std::string& source, const std::string& base_dir, int depth,
+                   std::vector<std::string>* extended) {
   if (depth > 8) throw InputError(source + ": 'extends' goes deeper than 8 specs (a cycle?)");
   YAML::Node root;
   try {
@@ -170,7 +174,7 @@ YAML::Node Resolve(const std::string& text, const std::string& source, const std
   if (!root.IsMap() || !Get(root, "extends")) return root;
   if (!Get(root, "extends").IsScalar()) throw InputError(At(source, Get(root, "extends")) + ": 'extends' is the path of a spec file");
   try {
-    return Apply(root, source, base_dir, depth);
+    return Apply(root, source, base_dir, depth, extended);
   } catch (const YAML::Exception& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": a value of the wrong type or form: " + e.msg);
   }
@@ -178,18 +182,19 @@ YAML::Node Resolve(const std::string& text, const std::string& source, const std
 
 }  // namespace
 
-YAML::Node ResolveSpecText(const std::string& text, const std::string& source, const std::string& base_dir) {
-  return Resolve(text, source, base_dir, 0);
+YAML::Node ResolveSpecText(const std::string& text, const std::string& source, const std::string& base_dir,
+                           std::vector<std::string>* extended) {
+  return Resolve(text, source, base_dir, 0, extended);
 }
 
-YAML::Node ResolveSpecFile(const std::string& path) {
+YAML::Node ResolveSpecFile(const std::string& path, std::vector<std::string>* extended) {
   std::error_code ec;
   std::ifstream f;
   if (std::filesystem::is_regular_file(path, ec)) f.open(path);  // not a device or a folder
   if (!f.is_open() || !f) throw InputError("cannot read diagram spec '" + path + "': no such file or not readable");
   std::stringstream ss;
   ss << f.rdbuf();
-  return ResolveSpecText(ss.str(), path, std::filesystem::path(path).parent_path().string());
+  return ResolveSpecText(ss.str(), path, std::filesystem::path(path).parent_path().string(), extended);
 }
 
 }  // namespace braver

@@ -20,13 +20,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 namespace braver {
 
 // The plain spec of the file at `path` (extends resolved); the text of a file without `extends`
-// unchanged. InputError naming the file and line of what is wrong.
-YAML::Node ResolveSpecFile(const std::string& path);
+// unchanged. InputError naming the file and line of what is wrong. `extended` (optional) gets the
+// files it extends, nearest first: a line number of the plain spec may be in any of them.
+YAML::Node ResolveSpecFile(const std::string& path, std::vector<std::string>* extended = nullptr);
 // The same for a text (`source` names it in errors; `extends` is relative to `base_dir`).
-YAML::Node ResolveSpecText(const std::string& text, const std::string& source, const std::string& base_dir);
+YAML::Node ResolveSpecText(const std::string& text, const std::string& source, const std::string& base_dir,
+                           std::vector<std::string>* extended = nullptr);
 
 }  // namespace braver
