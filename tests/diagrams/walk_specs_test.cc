@@ -11,6 +11,7 @@
 #include "diagrams/walk_loop.h"
 #include "systems/framework/data_path.h"
 #include "systems/framework/diagram_spec.h"
+#include "systems/framework/input_error.h"
 #include "systems/framework/simulator.h"
 #include "tests/diagrams/spec_run.h"
 #include "tests/test_time.h"
@@ -38,6 +39,22 @@ TEST_P(WalkSpecs, SameLogAsTheRunWalkFlags) {
   const std::string b = test::SimulatedCsv(*spec, spec_log, t, std::string("spec_") + GetParam().spec + ".csv");
   EXPECT_GT(a.size(), 50000u);
   EXPECT_EQ(a, b);
+}
+
+// A mistake in a spec that extends another is an error naming the block, the parameter and the
+// chain of specs its line may be in.
+TEST(WalkSpecErrors, NameTheBlockAndTheSpecsExtended) {
+  const std::string path = ::testing::TempDir() + "/walk_typo.yaml";
+  std::ofstream(path) << "extends: " << DataPath("diagrams/specs/walk_compensated.yaml") << "\nset: {proposed: {moving_averag: false}}\n";
+  try {
+    BuildDiagramFromSpecFile(path, MakeBlockLibrary());
+    FAIL() << "a misspelt parameter was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + " (extends "), std::string::npos) << what;
+    EXPECT_NE(what.find("walk.yaml, "), std::string::npos) << what;
+    EXPECT_NE(what.find("block 'proposed' (ProposedObserver): unknown parameter 'moving_averag'"), std::string::npos) << what;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
