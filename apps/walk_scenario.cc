@@ -6,7 +6,6 @@
 #include <fstream>
 #include <iostream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -167,9 +166,7 @@ void ApplyWalkFlags(const ObserverRegistry& registry, WalkFlags* f) {
   if (!f->urdf.empty()) o.plant.urdf_path = f->urdf;
   ApplyFaultFlags(f->faults, f->seed, &o);
   if (!f->config.empty()) LoadControllerConfig(f->config, &o.controller);
-  std::ostringstream gm;  // --estimator gm --gm-cutoff HZ: the older spelling of gm:HZ
-  gm << "gm:" << f->gm_cutoff_hz;
-  o.estimator = f->estimator == "gm" ? gm.str() : f->estimator;
+  o.estimator = EstimatorSpec(f->estimator, f->gm_cutoff_hz);
   registry.Parse(o.estimator);  // InputError on a bad name
   o.moving_average = f->maf == "on";
   o.compensation = f->compensation == "on";

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "diagrams/estimate_error.h"
 #include "diagrams/observer_comparison.h"
@@ -17,14 +16,13 @@ const char* const kAxes[6] = {"f_ext_%s_x", "f_ext_%s_y", "f_ext_%s_z", "tau_ext
 
 std::vector<CompensationVariant> CompareCompensation(const CompensationComparisonOptions& o,
                                                      const std::function<void(const std::string&, const WalkResult&)>& on_log) {
-  std::ostringstream gm;
-  gm << "gm:" << o.gm_cutoff_hz;
+  const std::string gm = EstimatorSpec("gm", o.gm_cutoff_hz);
   std::vector<CompensationVariant> out;
   for (int v = 0; v < 4; ++v) {
     WalkOptions w = o.walk;
-    w.observers = {"proposed", gm.str(), "lowlag"};
+    w.observers = {"proposed", gm, "lowlag"};
     w.compensation = v > 0;
-    w.estimator = v == 1 ? gm.str() : v == 3 ? "lowlag" : "proposed";
+    w.estimator = v == 1 ? gm : v == 3 ? "lowlag" : "proposed";
     CompensationVariant r;
     r.name = v == 0 ? "off" : Observers().Parse(w.estimator).log_name;
     const std::string estimate = v == 0 ? "proposed" : r.name;

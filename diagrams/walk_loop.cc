@@ -1,5 +1,7 @@
 #include "diagrams/walk_loop.h"
 
+#include <sstream>
+
 
 #include "diagrams/walk_log.h"
 #include "diagrams/walk_telemetry.h"
@@ -95,6 +97,13 @@ std::unique_ptr<Diagram> BuildWalkingController(const RobotModel& model, const C
   b.ExportOutput(gait.gait(), "gait");
   b.ExportOutput(rm.model(), "model");
   return b.Build();
+}
+
+std::string EstimatorSpec(const std::string& name, double gm_cutoff_hz) {
+  if (name != "gm") return name;
+  std::ostringstream s;
+  s << "gm:" << gm_cutoff_hz;
+  return s.str();
 }
 
 namespace {

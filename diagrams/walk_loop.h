@@ -91,6 +91,10 @@ struct WalkLoop {
   std::vector<std::string> observer_names;      // log names: proposed, gm100, gm0.1, ...
 };
 
+// The observer spec of `--estimator NAME --gm-cutoff HZ` (the older spelling of gm:HZ): "gm:HZ"
+// for NAME gm, NAME itself otherwise.
+std::string EstimatorSpec(const std::string& name, double gm_cutoff_hz);
+
 // The controller alone as a diagram "controller" with inputs state (RobotState),
 // external_wrench (Vector<6>, W_ext, default 0), command (Vector<3>: vx, vy m/s, yaw rate
 // rad/s; default 0) and outputs tau (Vector<6>), joint_command (JointCommand), body (BodyReference),

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include "diagrams/controller_config_file.h"
 #include "diagrams/fault_summary.h"
@@ -118,9 +117,7 @@ WalkOptions ToWalkOptions(const py::kwargs& kw, std::set<std::string> extra = {}
   o.estimator = k.Get<std::string>("estimator", o.estimator, "an observer spec (a string, e.g. 'gm:10')");
   const double gm_cutoff = k.Get<double>("gm_cutoff", 10.0, "a number (Hz)");
   if (!(gm_cutoff > 0.0) || !std::isfinite(gm_cutoff)) throw InputError("walk option 'gm_cutoff' must be > 0 Hz");
-  std::ostringstream gm;  // estimator='gm', gm_cutoff=HZ: the older spelling of estimator='gm:HZ'
-  gm << "gm:" << gm_cutoff;
-  if (o.estimator == "gm") o.estimator = gm.str();
+  o.estimator = EstimatorSpec(o.estimator, gm_cutoff);  // estimator='gm', gm_cutoff=HZ: gm:HZ
   Observers().Parse(o.estimator);
   o.moving_average = k.Get<bool>("maf", o.moving_average, "True or False");
   o.compensation = k.Get<bool>("compensation", o.compensation, "True or False");

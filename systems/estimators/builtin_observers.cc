@@ -34,7 +34,6 @@ void RegisterBuiltinObservers(ObserverRegistry& r) {
            c.moving_average = s.moving_average;
            return BuildDisturbanceEstimator(c, name);
          },
-         .block_type = "ProposedObserver",
          .paper = true});
   r.Add({.name = "lowlag",
          .summary = "the low-lag estimator: the paper's front end (eqs. 2-17) with gait-synchronous noise cancellers "
@@ -63,7 +62,6 @@ void RegisterBuiltinObservers(ObserverRegistry& r) {
            c.observer.cutoff_hz = v[0];
            return BuildBaselineEstimator(c, name);
          },
-         .block_type = "GmObserver",
          .paper = true});
 }
 

@@ -12,6 +12,7 @@
 
 #include "tests/plants/mujoco_reference.h"
 #include "systems/framework/data_path.h"
+#include "tests/model/random_state.h"
 
 namespace braver {
 namespace {
@@ -22,24 +23,7 @@ std::string ModelPath(const std::string& file) {
   return DataPath("plants/models/" + file);
 }
 
-// A random state: torso anywhere within 1 m, any orientation, joints within their limits,
-// velocities of a few rad/s and m/s.
-void RandomState(const RobotModel& model, std::mt19937* gen, Eigen::VectorXd* q,
-                 Eigen::VectorXd* v) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> n(0.0, 2.0);
-  *q = Eigen::VectorXd::Zero(model.nq());
-  *v = Eigen::VectorXd::Zero(model.nv());
-  for (int i = 0; i < 3; ++i) (*q)[i] = u(*gen);
-  Eigen::Vector4d quat(n(*gen), n(*gen), n(*gen), n(*gen));
-  q->segment<4>(3) = quat.normalized();
-  for (int i = 0; i < model.num_joints(); ++i) {
-    const double lo = std::max(model.lower_limits()[i], -3.0);
-    const double hi = std::min(model.upper_limits()[i], 3.0);
-    (*q)[7 + i] = lo + (hi - lo) * 0.5 * (1.0 + u(*gen));
-  }
-  for (int i = 0; i < model.nv(); ++i) (*v)[i] = n(*gen);
-}
+using test::RandomState;
 
 double RelativeError(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& reference) {
   const double scale = std::max(reference.cwiseAbs().maxCoeff(), 1e-12);
