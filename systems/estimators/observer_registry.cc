@@ -48,16 +48,23 @@ ObserverChoice ObserverRegistry::Parse(const std::string& spec) const {
     throw InputError("observer '" + spec + "': " + e->name + " takes " + std::to_string(e->params.size()) +
                      " parameter(s), got " + std::to_string(parts.size() - 1) + "; its form: " + Forms(", "));
   }
-  ObserverChoice c;
-  c.entry = e;
-  c.spec = spec;
-  c.log_name = e->name;
+  std::vector<double> values;
   for (std::size_t i = 0; i < e->params.size(); ++i) {
     const ParamSpec& p = e->params[i];
-    const double v = i + 1 < parts.size() ? p.Parse(parts[i + 1], "observer '" + spec + "'") : p.default_value;
-    c.values.push_back(v);
+    values.push_back(i + 1 < parts.size() ? p.Parse(parts[i + 1], "observer '" + spec + "'") : p.default_value);
+  }
+  return Choose(*e, std::move(values), spec);
+}
+
+ObserverChoice ObserverRegistry::Choose(const ObserverEntry& entry, std::vector<double> values, std::string spec) {
+  ObserverChoice c;
+  c.entry = &entry;
+  c.values = std::move(values);
+  c.spec = std::move(spec);
+  c.log_name = entry.name;
+  for (std::size_t i = 0; i < c.values.size(); ++i) {
     std::ostringstream s;
-    s << v;
+    s << c.values[i];
     c.log_name += (i == 0 ? "" : "_") + s.str();
   }
   return c;

@@ -76,6 +76,8 @@ class ObserverRegistry : public NamedRegistry<ObserverEntry> {
   // "gm:10" -> the gm entry with values {10}; an InputError naming the spec and listing the
   // forms when the name is unknown, a value malformed or out of range, or too many are given.
   ObserverChoice Parse(const std::string& spec) const;
+  // The choice of `entry` with `values` (one per parameter, already checked); `spec` as written.
+  static ObserverChoice Choose(const ObserverEntry& entry, std::vector<double> values, std::string spec);
   // Builds the choice's diagram named `system_name` (empty: choice.SystemName()) and checks the
   // port contract above.
   std::unique_ptr<Diagram> Build(const ObserverChoice& choice, const ObserverSetup& setup, const std::string& system_name = "") const;

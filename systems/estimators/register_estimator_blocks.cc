@@ -1,7 +1,6 @@
 #include "systems/estimators/register_estimator_blocks.h"
 
 #include <memory>
-#include <sstream>
 
 #include "systems/model/urdf_model.h"
 #include "systems/estimators/angular_acceleration_kf.h"
@@ -135,16 +134,12 @@ void RegisterObserverBlocks(BlockRegistry& r, const ObserverRegistry& observers)
       s.gait_cycle_s = p.GetDouble("gait_cycle", s.gait_cycle_s);
       s.gyro_noise_stddev = p.GetDouble("gyro_noise", s.gyro_noise_stddev);
       s.moving_average = p.GetBool("moving_average", s.moving_average);
-      std::string spec = e.name;
+      std::vector<double> values;
       for (const auto& param : e.params) {
-        const double v = p.GetDouble(param.name, param.default_value);
-        param.Check(v, p.where());
-        std::ostringstream text;
-        text.precision(17);
-        text << v;
-        spec += ":" + text.str();
+        values.push_back(p.GetDouble(param.name, param.default_value));
+        param.Check(values.back(), p.where());
       }
-      ObserverChoice c = observers.Parse(spec);
+      const ObserverChoice c = ObserverRegistry::Choose(e, std::move(values), e.BlockType());
       try {
         return observers.Build(c, s, name);  // named as in the spec, not by its log name
       } catch (const InputError& err) {
